@@ -6,7 +6,9 @@
 //! model, so all three branches of the return map are timed.
 //!
 //! Report per direction: the time of one update divided by the number of
-//! directions (criterion's throughput in elements).
+//! directions (criterion's throughput in elements). `stress-portable` times
+//! the baseline instruction set ([`Model::portable`]) where the others are
+//! dispatched to AVX2 when the CPU has it; the results are the same bits.
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use mohr_core::plasticity::{Flow, Law, Model, State};
@@ -63,6 +65,12 @@ fn update(c: &mut Criterion) {
         g.bench_with_input(BenchmarkId::new("stress", name), &eps, |b, e| {
             b.iter(|| black_box(m.stress(&from, black_box(e), &mut to)))
         });
+        if ["bazant-oh:21", "icosahedral:61", "lebedev:131"].contains(&name) {
+            let p = m.clone().portable();
+            g.bench_with_input(BenchmarkId::new("stress-portable", name), &eps, |b, e| {
+                b.iter(|| black_box(p.stress(&from, black_box(e), &mut to)))
+            });
+        }
         let mut c6 = MandelMatrix::<6>::zeros();
         g.bench_with_input(BenchmarkId::new("stress+tangent", name), &eps, |b, e| {
             b.iter(|| black_box(m.stress_tangent(&from, black_box(e), &mut to, &mut c6)))

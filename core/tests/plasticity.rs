@@ -579,3 +579,93 @@ fn elastic_tangents_are_those_of_the_elastic_models() {
     assert!(rel_err_slice(asm.elastic_tangent().as_slice(), voigt.as_slice()) < 1e-13);
     assert!(rel_err_slice(asm.elastic_tangent().as_slice(), reference.as_slice()) < 1e-13);
 }
+
+/// Every number of a state, as bits (so that -0 and +0, or two NaNs, are told apart).
+fn state_bits<const D: usize>(s: &State<D>) -> (Vec<u64>, Vec<Branch>) {
+    let mut v: Vec<f64> = Vec::new();
+    v.extend(&s.pl_n);
+    v.extend(s.pl_t.iter().flat_map(|p| p.iter().copied()));
+    v.extend(s.gamma.iter().chain(&s.dgamma).chain(&s.opening));
+    (v.iter().map(|x| x.to_bits()).collect(), s.branch.clone())
+}
+
+fn bits(x: &[f64]) -> Vec<u64> {
+    x.iter().map(|x| x.to_bits()).collect()
+}
+
+/// Drives `m` and its [`Model::portable`] copy along `path` side by side,
+/// asserting the same bits in stresses, tangents and states after every
+/// step; returns the branches seen (elastic, sliding, open).
+fn same_bits<const D: usize, const M: usize>(
+    m: &Model<D, M>,
+    path: &[MandelVector<M>],
+) -> [usize; 3]
+where
+    mohr_core::Dim<D>: mohr_core::MandelDim<M>,
+{
+    let p = m.clone().portable();
+    let (mut a, mut b) = (m.initial_state(), m.initial_state());
+    let (mut pa, mut pb) = (m.initial_state(), m.initial_state());
+    let mut seen = [0; 3];
+    for eps in path {
+        let (mut c, mut pc) = (MandelMatrix::<M>::zeros(), MandelMatrix::<M>::zeros());
+        let s = m.stress_tangent(&a, eps, &mut b, &mut c);
+        let ps = p.stress_tangent(&pa, eps, &mut pb, &mut pc);
+        assert_eq!(bits(s.as_slice()), bits(ps.as_slice()));
+        assert_eq!(bits(c.as_slice()), bits(pc.as_slice()));
+        assert_eq!(state_bits(&b), state_bits(&pb));
+        let mut only = m.initial_state();
+        let s_only = m.stress(&a, eps, &mut only);
+        assert_eq!(bits(s_only.as_slice()), bits(s.as_slice()));
+        assert_eq!(state_bits(&only), state_bits(&b));
+        for (x, y) in seen.iter_mut().zip(branches(&b)) {
+            *x += y;
+        }
+        std::mem::swap(&mut a, &mut b);
+        std::mem::swap(&mut pa, &mut pb);
+    }
+    seen
+}
+
+/// The update dispatched at run time to AVX2 (where the CPU has it) and the
+/// portable one give the same bits, step after step, for every kind of law
+/// (Coulomb, cohesion, hardening, softening to zero; both flow rules), rules
+/// of 21, 55 and 61 directions (so that the remainder after the full groups
+/// of lanes takes each of its forms) and a 2-D assembly of 16 contacts. (On
+/// a CPU without AVX2 both are the portable code.)
+#[test]
+fn vector_dispatch_changes_no_bit() {
+    let m = mixed_path();
+    let path3: Vec<MandelVector<6>> = (0..24)
+        .map(|k| {
+            let t = 0.4 * k as f64;
+            m[1] * (2.0 * t.sin()) + m[3] * (0.7 * t).cos()
+        })
+        .collect();
+    let path2: Vec<MandelVector<3>> = (0..24)
+        .map(|k| {
+            let t = 0.4 * k as f64;
+            MandelVector::<3>::from([-1.0 + t.sin(), 0.4 * t.cos(), 0.8 * (1.3 * t).sin()]) * 1e-3
+        })
+        .collect();
+    let mut seen = [0; 3];
+    for flow in [Flow::Associated, Flow::NonAssociated] {
+        for (y, h) in [
+            (0.0, 0.0),
+            (1.0, 0.0),
+            (1.0, 500.0),
+            (1.0, -2000.0),
+            (0.0, 800.0),
+        ] {
+            for rule in ["bazant-oh:21", "lebedev:17", "icosahedral:61"] {
+                let model = Model::microplane(points3(rule), law(flow, y, h)).unwrap();
+                let s = same_bits(&model, &path3);
+                seen.iter_mut().zip(s).for_each(|(x, y)| *x += y);
+            }
+        }
+        let s = same_bits(&assembly2(flow), &path2);
+        seen.iter_mut().zip(s).for_each(|(x, y)| *x += y);
+    }
+    // The paths reach every branch, so every branch was compared.
+    assert!(seen.iter().all(|&k| k > 100), "branches seen: {seen:?}");
+}

@@ -15,6 +15,16 @@
 //! tangent of the [kernel](super::kernel); elastic directions contribute the
 //! elastic tensor (eqs. 16, 47), precomputed once, so only inelastic
 //! directions cost extra.
+//!
+//! **Speed, and the same bits everywhere.** The update takes eight
+//! directions side by side (projections, trials and stress sums as short
+//! arrays that the compiler vectorizes), the state being stored as a
+//! structure of arrays. It is compiled twice: for the baseline instruction
+//! set and for AVX2 (x86-64-v3), chosen at run time ([`pulp`] detects the
+//! CPU once per model). Both run the same IEEE operations in the same order —
+//! Rust never fuses a multiply and an add on its own — so they give the same
+//! results bit for bit; [`Model::portable`] keeps to the baseline, and
+//! `core/tests/plasticity.rs` checks the two against each other.
 
 use super::kernel::{Branch, LocalTangent, return_from_trial, trial_lanes};
 use super::law::Law;
@@ -149,6 +159,8 @@ pub struct Model<const D: usize, const M: usize> {
     scale: Vec<[f64; 2]>,
     elastic: MandelMatrix<M>,
     lanes: Lanes<D>,
+    /// The instruction set the update is dispatched to, detected once.
+    arch: pulp::Arch,
 }
 
 /// The geometry as the hot loop reads it: component `i` of every $\mathbf n_c$,
@@ -222,6 +234,7 @@ where
             dirs: list,
             scale,
             elastic,
+            arch: pulp::Arch::new(),
         })
     }
 
@@ -299,6 +312,16 @@ where
         Self::assembly(&list, volume, law)
     }
 
+    /// The same model, its updates kept to the baseline instruction set (no
+    /// run-time dispatch to AVX2). The results are the same bit for bit;
+    /// this exists to check that, and to time the portable path.
+    pub fn portable(self) -> Self {
+        Self {
+            arch: pulp::Arch::Scalar,
+            ..self
+        }
+    }
+
     /// The law.
     pub fn law(&self) -> &Law {
         &self.law
@@ -342,7 +365,13 @@ where
         eps: &MandelVector<M>,
         to: &mut State<D>,
     ) -> MandelVector<M> {
-        self.update::<false>(from, eps, to, None)
+        self.arch.dispatch(Update::<D, M, false> {
+            model: self,
+            from,
+            eps,
+            to,
+            tangent: None,
+        })
     }
 
     /// The stress and the algorithmic (consistent) tangent
@@ -358,9 +387,16 @@ where
         to: &mut State<D>,
         tangent: &mut MandelMatrix<M>,
     ) -> MandelVector<M> {
-        self.update::<true>(from, eps, to, Some(tangent))
+        self.arch.dispatch(Update::<D, M, true> {
+            model: self,
+            from,
+            eps,
+            to,
+            tangent: Some(tangent),
+        })
     }
 
+    #[inline(always)]
     fn update<const TANGENT: bool>(
         &self,
         from: &State<D>,
@@ -584,6 +620,30 @@ fn project<const D: usize>(e: &Tensor2<D>, n: &Vector<D>, a: f64) -> (f64, Vecto
     let v = e * n;
     let e_n = n.dot(&v);
     (a * e_n, (v - n * e_n) * a)
+}
+
+/// One call of `Model::update`, inlined into the code that [`pulp`] compiles
+/// for each instruction set (see the [module docs](self)).
+struct Update<'a, const D: usize, const M: usize, const TANGENT: bool> {
+    model: &'a Model<D, M>,
+    from: &'a State<D>,
+    eps: &'a MandelVector<M>,
+    to: &'a mut State<D>,
+    tangent: Option<&'a mut MandelMatrix<M>>,
+}
+
+impl<const D: usize, const M: usize, const TANGENT: bool> pulp::WithSimd
+    for Update<'_, D, M, TANGENT>
+where
+    Dim<D>: MandelDim<M>,
+{
+    type Output = MandelVector<M>;
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _: S) -> MandelVector<M> {
+        self.model
+            .update::<TANGENT>(self.from, self.eps, self.to, self.tangent)
+    }
 }
 
 /// The slices `c..c + len` of the arrays of `s`.
