@@ -16,7 +16,7 @@
 //! elastic tensor (eqs. 16, 47), precomputed once, so only inelastic
 //! directions cost extra.
 //!
-//! **Speed, and the same bits everywhere.** The update takes eight
+//! **Speed, and the same bits everywhere.** The update takes four
 //! directions side by side (projections, trials and stress sums as short
 //! arrays that the compiler vectorizes), the state being stored as a
 //! structure of arrays. It is compiled twice: for the baseline instruction
@@ -172,8 +172,9 @@ struct Lanes<const D: usize> {
     bn: [Vec<f64>; D],
 }
 
-/// Directions updated side by side in [`Model::stress`].
-const LANES: usize = 8;
+/// Directions updated side by side in [`Model::stress`] (one AVX2 register of
+/// `f64`; eight were slower there, from register pressure).
+const LANES: usize = 4;
 
 fn positive(what: &'static str, index: usize, value: f64) -> Result<f64, GeometryError> {
     if value.is_finite() && value > 0.0 {
@@ -424,8 +425,8 @@ where
         for c in (0..full).step_by(LANES) {
             self.lanes::<LANES, TANGENT>(c, &e, from, to, &mut acc, &mut corr);
         }
-        // The remainder: one half-width group if it fits (a small rule such as
-        // 21 = 2·8 + 4 + 1 would otherwise leave 5 directions one at a time).
+        // The remainder: one half-width group if it fits (a rule of 23
+        // directions = 5·4 + 2 + 1 would otherwise leave 3 one at a time).
         let mut rest = full;
         if n - rest >= LANES / 2 {
             self.lanes::<{ LANES / 2 }, TANGENT>(rest, &e, from, to, &mut half, &mut corr);
