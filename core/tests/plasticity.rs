@@ -48,9 +48,14 @@ fn microplane(flow: Flow, y: f64, h: f64) -> Model<3, 6> {
 /// Contacts of a 2-D assembly on 16 equally spaced directions with unequal
 /// branch lengths and multiplicities.
 fn assembly2(flow: Flow) -> Model<2, 3> {
-    let contacts: Vec<Contact<2>> = (0..16)
+    assembly2n(flow, 16)
+}
+
+/// As [`assembly2`] on `n` directions.
+fn assembly2n(flow: Flow, n: usize) -> Model<2, 3> {
+    let contacts: Vec<Contact<2>> = (0..n)
         .map(|i| {
-            let a = std::f64::consts::PI * (i as f64 + 0.3) / 16.0;
+            let a = std::f64::consts::PI * (i as f64 + 0.3) / n as f64;
             Contact {
                 normal: [a.cos(), a.sin()],
                 length: 1.0 + 0.1 * (i % 3) as f64,
@@ -614,10 +619,12 @@ where
         assert_eq!(bits(s.as_slice()), bits(ps.as_slice()));
         assert_eq!(bits(c.as_slice()), bits(pc.as_slice()));
         assert_eq!(state_bits(&b), state_bits(&pb));
-        let mut only = m.initial_state();
-        let s_only = m.stress(&a, eps, &mut only);
-        assert_eq!(bits(s_only.as_slice()), bits(s.as_slice()));
-        assert_eq!(state_bits(&only), state_bits(&b));
+        for model in [m, &p] {
+            let mut only = m.initial_state();
+            let s_only = model.stress(&a, eps, &mut only);
+            assert_eq!(bits(s_only.as_slice()), bits(s.as_slice()));
+            assert_eq!(state_bits(&only), state_bits(&b));
+        }
         for (x, y) in seen.iter_mut().zip(branches(&b)) {
             *x += y;
         }
@@ -628,13 +635,16 @@ where
 }
 
 /// The update dispatched at run time to AVX2 (where the CPU has it) and the
-/// portable one give the same bits, step after step, for every kind of law
-/// (Coulomb, cohesion, hardening, softening to zero; both flow rules), rules
-/// of 21, 55 and 61 directions (so that the remainder after the full groups
-/// of lanes takes each of its forms) and a 2-D assembly of 16 contacts. (On
-/// a CPU without AVX2 both are the portable code.)
+/// portable one give the same bits, step after step, stress only and with
+/// the tangent, for every kind of law (Coulomb, cohesion, hardening,
+/// softening to zero; both flow rules), on 20 to 23 directions in D = 3 and
+/// 16 to 19 contacts in D = 2, so that after the full groups of four lanes
+/// every remainder (none, 1, 2 = a half group, 3 = a half group and 1) is
+/// taken. On a CPU without AVX2 both are the portable code (the test prints
+/// what the CPU offers); CI also runs this test on the optimized build.
 #[test]
 fn vector_dispatch_changes_no_bit() {
+    eprintln!("dispatching to {:?}", pulp::Arch::new());
     let m = mixed_path();
     let path3: Vec<MandelVector<6>> = (0..24)
         .map(|k| {
@@ -657,14 +667,18 @@ fn vector_dispatch_changes_no_bit() {
             (1.0, -2000.0),
             (0.0, 800.0),
         ] {
-            for rule in ["bazant-oh:21", "lebedev:17", "icosahedral:61"] {
-                let model = Model::microplane(points3(rule), law(flow, y, h)).unwrap();
+            for n in 20..24 {
+                // The first n points of a 55-direction rule: any positive weights do.
+                let points = points3("lebedev:17").into_iter().take(n);
+                let model = Model::microplane(points, law(flow, y, h)).unwrap();
                 let s = same_bits(&model, &path3);
                 seen.iter_mut().zip(s).for_each(|(x, y)| *x += y);
             }
         }
-        let s = same_bits(&assembly2(flow), &path2);
-        seen.iter_mut().zip(s).for_each(|(x, y)| *x += y);
+        for n in 16..20 {
+            let s = same_bits(&assembly2n(flow, n), &path2);
+            seen.iter_mut().zip(s).for_each(|(x, y)| *x += y);
+        }
     }
     // The paths reach every branch, so every branch was compared.
     assert!(seen.iter().all(|&k| k > 100), "branches seen: {seen:?}");

@@ -20,11 +20,14 @@
 //! directions side by side (projections, trials and stress sums as short
 //! arrays that the compiler vectorizes), the state being stored as a
 //! structure of arrays. It is compiled twice: for the baseline instruction
-//! set and for AVX2 (x86-64-v3), chosen at run time ([`pulp`] detects the
-//! CPU once per model). Both run the same IEEE operations in the same order —
-//! Rust never fuses a multiply and an add on its own — so they give the same
-//! results bit for bit; [`Model::portable`] keeps to the baseline, and
-//! `core/tests/plasticity.rs` checks the two against each other.
+//! set and, on x86-64, for the x86-64-v3 level (AVX2, FMA, BMI1/2), chosen at
+//! run time ([`pulp`] detects the CPU once per model). Both run the same IEEE
+//! operations (+, −, ×, ÷, √, comparisons, `max` with 0) in the same order —
+//! Rust never fuses a multiply and an add on its own — so for finite results
+//! they agree bit for bit (only NaN payloads are unspecified by the
+//! language); [`Model::portable`] keeps to the baseline, and
+//! `core/tests/plasticity.rs` checks the two against each other, also on the
+//! optimized build in CI.
 
 use super::kernel::{Branch, LocalTangent, return_from_trial, trial_lanes};
 use super::law::Law;
@@ -172,8 +175,9 @@ struct Lanes<const D: usize> {
     bn: [Vec<f64>; D],
 }
 
-/// Directions updated side by side in [`Model::stress`] (one AVX2 register of
-/// `f64`; eight were slower there, from register pressure).
+/// Directions updated side by side in [`Model::stress`] and
+/// [`Model::stress_tangent`] (one AVX2 register of `f64`; eight were slower
+/// there, from register pressure).
 const LANES: usize = 4;
 
 fn positive(what: &'static str, index: usize, value: f64) -> Result<f64, GeometryError> {
@@ -316,6 +320,7 @@ where
     /// The same model, its updates kept to the baseline instruction set (no
     /// run-time dispatch to AVX2). The results are the same bit for bit;
     /// this exists to check that, and to time the portable path.
+    #[must_use]
     pub fn portable(self) -> Self {
         Self {
             arch: pulp::Arch::Scalar,
@@ -624,7 +629,8 @@ fn project<const D: usize>(e: &Tensor2<D>, n: &Vector<D>, a: f64) -> (f64, Vecto
 }
 
 /// One call of `Model::update`, inlined into the code that [`pulp`] compiles
-/// for each instruction set (see the [module docs](self)).
+/// for each instruction set (see the [module docs](self); the tangent's final
+/// sums and nalgebra's rank-one updates stay out of line, built once).
 struct Update<'a, const D: usize, const M: usize, const TANGENT: bool> {
     model: &'a Model<D, M>,
     from: &'a State<D>,
