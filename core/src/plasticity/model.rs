@@ -170,9 +170,27 @@ pub struct Model<const D: usize, const M: usize> {
 /// $a_c\mathbf n_c$ and $b_c\mathbf n_c$ contiguous in `n[i]`, `an[i]`, `bn[i]`.
 #[derive(Debug, Clone)]
 struct Lanes<const D: usize> {
-    n: [Vec<f64>; D],
-    an: [Vec<f64>; D],
-    bn: [Vec<f64>; D],
+    n: [Vec<Line>; D],
+    an: [Vec<Line>; D],
+    bn: [Vec<Line>; D],
+}
+
+/// Eight `f64` on a cache line of their own, so that the vector loads of the
+/// lanes never straddle two lines (a `Vec<f64>` is only 16-byte aligned).
+#[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+#[repr(C, align(64))]
+struct Line([f64; 8]);
+
+/// `values` on cache-line-aligned storage, zero-padded to whole lines.
+fn on_lines(values: impl ExactSizeIterator<Item = f64>) -> Vec<Line> {
+    let mut lines = vec![Line([0.0; 8]); values.len().div_ceil(8)];
+    for (x, v) in bytemuck::cast_slice_mut::<Line, f64>(&mut lines)
+        .iter_mut()
+        .zip(values)
+    {
+        *x = v;
+    }
+    lines
 }
 
 /// Directions updated side by side in [`Model::stress`] and
@@ -223,10 +241,10 @@ where
             elastic.ger(w * law.k_n(), &p.normal, &p.normal, 1.0);
             elastic.gemm_tr(w * law.k_t(), &p.tangential, &p.tangential, 1.0);
         }
-        let times = |k: Option<usize>| -> [Vec<f64>; D] {
+        let times = |k: Option<usize>| -> [Vec<Line>; D] {
             std::array::from_fn(|i| {
                 let f = |(n, s): (&Vector<D>, &[f64; 2])| k.map_or(1.0, |k| s[k]) * n[i];
-                list.iter().zip(&scale).map(f).collect()
+                on_lines(list.iter().zip(&scale).map(f))
             })
         };
         Ok(Self {
@@ -468,8 +486,9 @@ where
     ) {
         let law = &self.law;
         let g = &self.lanes;
-        let nv: [[f64; L]; D] = std::array::from_fn(|i| lanes_of(&g.n[i], c));
-        let an: [[f64; L]; D] = std::array::from_fn(|i| lanes_of(&g.an[i], c));
+        let nv: [[f64; L]; D] = std::array::from_fn(|i| lanes_of(bytemuck::cast_slice(&g.n[i]), c));
+        let an: [[f64; L]; D] =
+            std::array::from_fn(|i| lanes_of(bytemuck::cast_slice(&g.an[i]), c));
         // e_N = n·ε·(a n), e_T = ε·(a n) − e_N n (`project` with a folded into n).
         let mut v = [[0.0; L]; D];
         for (ej, anj) in e.iter().zip(&an) {
@@ -518,7 +537,8 @@ where
                 corr.add(&self.dirs[d], a * b, law, r.branch, &r.tangent(law));
             }
         }
-        let bn: [[f64; L]; D] = std::array::from_fn(|i| lanes_of(&g.bn[i], c));
+        let bn: [[f64; L]; D] =
+            std::array::from_fn(|i| lanes_of(bytemuck::cast_slice(&g.bn[i]), c));
         let mut t = [[0.0; L]; D];
         for i in 0..D {
             for l in 0..L {
