@@ -21,3 +21,18 @@ pub use mohr_verify as verify;
 pub mod cli;
 pub mod report;
 pub mod study;
+
+/// Writes `contents` to `target` through a temporary file beside it that is
+/// renamed over it, so that `target` is either the old file or the whole new
+/// one; the temporary file is removed on failure.
+pub(crate) fn write_atomically(target: &std::path::Path, contents: &str) -> std::io::Result<()> {
+    let name = target
+        .file_name()
+        .map_or_else(Default::default, |n| n.to_string_lossy());
+    let tmp = target.with_file_name(format!(".{name}.tmp"));
+    std::fs::write(&tmp, contents)
+        .and_then(|()| std::fs::rename(&tmp, target))
+        .inspect_err(|_| {
+            let _ = std::fs::remove_file(&tmp);
+        })
+}

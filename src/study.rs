@@ -11,8 +11,9 @@
 //! $\ell^1$ sense.
 
 use mohr_core::driver::{DriveError, History, LoadPath, Options, drive, standard};
+use mohr_core::granular::normal_tangential_parts;
 use mohr_core::plasticity::{Flow, Law, LawError, Model};
-use mohr_core::{NormalTangential, SplitError, Vector};
+use mohr_core::{NormalTangential, SplitError, Tensor2, Vector};
 use mohr_quadrature::{QuadratureError, Rule, registry};
 use thiserror::Error;
 
@@ -272,15 +273,10 @@ impl Case {
     /// $(\varepsilon_N, \lVert\boldsymbol\varepsilon_T\rVert)$.
     pub fn strain_split(&self, n: &[f64; 3]) -> (f64, f64) {
         let e = self.final_strain();
-        let v: Vec<f64> = (0..3)
-            .map(|i| (0..3).map(|j| e[i][j] * n[j]).sum())
-            .collect();
-        let e_n: f64 = (0..3).map(|i| v[i] * n[i]).sum();
-        let e_t = (0..3)
-            .map(|i| (v[i] - e_n * n[i]).powi(2))
-            .sum::<f64>()
-            .sqrt();
-        (e_n, e_t)
+        let n = Vector::<3>::from(*n);
+        let v = Tensor2::<3>::from_fn(|i, j| e[i][j]) * n;
+        let (e_n, e_t) = normal_tangential_parts(&n, &v);
+        (e_n, e_t.norm())
     }
 }
 
@@ -304,7 +300,7 @@ pub fn law(nu: f64) -> Result<(NormalTangential, Law), StudyError> {
 pub fn run(problem: Problem, nu: f64, rule: &Rule<3>) -> Result<Case, StudyError> {
     let dirs = rule.directions()?;
     let (moduli, law) = law(nu)?;
-    let model = Model::microplane(dirs.iter().map(|(n, w)| (Vector::<3>::from(*n), w)), law)?;
+    let model = Model::microplane_on_rule(dirs, law)?;
     let history = drive(&model, &problem.path(), &Options::default())?;
     let distribution = Distribution::new(&history, dirs)?;
     Ok(Case {

@@ -33,7 +33,7 @@ use mohr_core::driver::{
     DriveError, History, LoadPath, Options, Segment, component_names, drive_observed, from_mandel,
 };
 use mohr_core::plasticity::{Flow, Law, LawError, Model};
-use mohr_core::{Isotropic, ModuliError, NormalTangential, Vector};
+use mohr_core::{Isotropic, ModuliError, NormalTangential};
 use mohr_quadrature::registry;
 use serde::Deserialize;
 use std::io::IsTerminal;
@@ -130,13 +130,8 @@ fn law(file: &Path, m: &Material) -> Result<Law, Failure> {
 /// Writes `contents` to `dir/name` through a temporary file renamed over it.
 fn write_atomically(dir: &Path, name: &str, contents: &str) -> Result<PathBuf, Failure> {
     let target = dir.join(name);
-    let tmp = dir.join(format!(".{name}.tmp"));
-    std::fs::write(&tmp, contents)
-        .and_then(|()| std::fs::rename(&tmp, &target))
-        .map_err(|e| {
-            let _ = std::fs::remove_file(&tmp);
-            Failure::runtime(format!("cannot write {}: {e}", target.display()))
-        })?;
+    crate::write_atomically(&target, contents)
+        .map_err(|e| Failure::runtime(format!("cannot write {}: {e}", target.display())))?;
     Ok(target)
 }
 
@@ -215,7 +210,7 @@ pub fn run(args: &Args) -> Result<(), Failure> {
     let rule = registry::sphere(&rule_name)
         .map_err(|e| Failure::usage(format!("{origin} {rule_name}: {e}")))?;
     let points = rule.directions().unwrap_or(&rule);
-    let model = Model::microplane(points.iter().map(|(n, w)| (Vector::<3>::from(*n), w)), law)
+    let model = Model::microplane_on_rule(points, law)
         .map_err(|e| Failure::usage(format!("{origin} {rule_name}: {e}")))?;
     let path = LoadPath {
         name: input.name,

@@ -106,9 +106,7 @@ impl Report {
         let files = self.files();
         for (name, contents) in &files {
             let target = dir.join(name);
-            let tmp = dir.join(format!(".{name}.tmp"));
-            fs::write(&tmp, contents).map_err(io(&tmp))?;
-            fs::rename(&tmp, &target).map_err(io(&target))?;
+            crate::write_atomically(&target, contents).map_err(io(&target))?;
         }
         Ok(files.len())
     }

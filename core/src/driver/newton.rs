@@ -254,6 +254,8 @@ where
             match outcome {
                 Ok((iterations, residuals)) => {
                     increment = eps - eps0;
+                    // Open here means an opening g > 0, not the branch: a plane that
+                    // reached the apex exactly (g = 0) counts as neither.
                     let (sliding, _) = committed.fractions();
                     let open = committed.opening.iter().filter(|&&g| g > 0.0).count() as f64
                         / committed.len() as f64;

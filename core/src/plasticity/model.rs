@@ -31,6 +31,7 @@
 
 use super::kernel::{Branch, LocalTangent, return_from_trial, trial_lanes};
 use super::law::Law;
+use crate::granular::normal_tangential_parts;
 use crate::mandel::{self, Dim, MandelDim, MandelMatrix, MandelVector, Projections};
 use crate::tensor2::Tensor2;
 use crate::tensor2::Vector;
@@ -643,9 +644,8 @@ fn unit_or_zero<const D: usize>(v: Vector<D>) -> Vector<D> {
 /// $e_N = a\,\mathbf n\cdot\boldsymbol\varepsilon\cdot\mathbf n$, $\mathbf e_T = a(\boldsymbol\varepsilon\cdot\mathbf n - (\mathbf n\cdot\boldsymbol\varepsilon\cdot\mathbf n)\,\mathbf n)$.
 #[inline(always)]
 fn project<const D: usize>(e: &Tensor2<D>, n: &Vector<D>, a: f64) -> (f64, Vector<D>) {
-    let v = e * n;
-    let e_n = n.dot(&v);
-    (a * e_n, (v - n * e_n) * a)
+    let (e_n, e_t) = normal_tangential_parts(n, &(e * n));
+    (a * e_n, e_t * a)
 }
 
 /// One call of `Model::update`, inlined into the code that [`pulp`] compiles
