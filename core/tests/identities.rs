@@ -326,3 +326,51 @@ fn a_wrong_tangential_projection_is_caught() {
     let right = tangential(&n).ddot(&e);
     assert!(rel_err_slice(wrong.as_slice(), right.as_slice()) > 1e-3);
 }
+
+/// The isotropic tensor (eqs. 21, 40) has both minor symmetries and the major
+/// one exactly: $\mathcal I$ is the symmetrized unit, not $\delta_{ik}\delta_{jl}$.
+#[test]
+fn isotropic_tensor_has_minor_and_major_symmetry() {
+    let iso = Isotropic::from_young_poisson(30000.0, 0.2).unwrap();
+    for a in [
+        iso.tensor::<3>().minor_asymmetry(),
+        iso.tensor::<3>().major_asymmetry(),
+        iso.tensor::<2>().minor_asymmetry(),
+        iso.tensor::<2>().major_asymmetry(),
+    ] {
+        assert_eq!(a, 0.0);
+    }
+    // The check can fail: the unsymmetrized unit is not minor-symmetric.
+    let mut plain = Tensor4::<3>::zero();
+    for i in 0..3 {
+        for j in 0..3 {
+            plain.0[i][j][i][j] = 1.0;
+        }
+    }
+    assert_eq!(plain.minor_asymmetry(), 1.0);
+}
+
+/// The numerical fabric tensors (eq. 6) on an exact rule: $\langle\mathbf n\otimes\mathbf n\rangle = \tfrac13\mathbf 1$
+/// and $\langle n_in_jn_kn_l\rangle = \tfrac1{15}(\delta_{ij}\delta_{kl} + \delta_{ik}\delta_{jl} + \delta_{il}\delta_{jk})$.
+#[test]
+fn fabric_tensors_of_an_exact_rule_are_the_isotropic_moments() {
+    let rule = mohr_quadrature::sphere("lebedev:17").unwrap();
+    let second = mohr_core::fabric::second(mohr_core::fabric::rule_points(&rule));
+    let fourth = mohr_core::fabric::fourth(mohr_core::fabric::rule_points(&rule));
+    let d = |a: usize, b: usize| f64::from(u8::from(a == b));
+    for i in 0..3 {
+        for j in 0..3 {
+            assert!((second[(i, j)] - d(i, j) / 3.0).abs() < 1e-15);
+            for k in 0..3 {
+                for l in 0..3 {
+                    let exact = (d(i, j) * d(k, l) + d(i, k) * d(j, l) + d(i, l) * d(j, k)) / 15.0;
+                    assert!(
+                        (fourth.0[i][j][k][l] - exact).abs() < 1e-15,
+                        "<n{i} n{j} n{k} n{l}> = {}",
+                        fourth.0[i][j][k][l]
+                    );
+                }
+            }
+        }
+    }
+}

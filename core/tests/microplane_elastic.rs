@@ -66,6 +66,23 @@ fn eq47_by_fine_rules_equals_eq40() {
     let rule = sphere("lebedev:17");
     let a = homogenize_directional::<3, 6>(rule_points(&rule), |_| nt);
     assert_eq!(a, homogenize::<3, 6>(rule_points(&rule), &nt));
+    // ... and moduli that vary are taken at each point's own direction:
+    // C_N = n_1², C_T = 0 gives C_1111 = 3⟨n_1⁶⟩ = 3/7 and C_2222 = 3⟨n_1²n_2⁴⟩ = 3/35
+    // (moduli read at another direction, e.g. n_2, would swap the two).
+    let c = homogenize_directional::<3, 6>(rule_points(&rule), |n| NormalTangential {
+        c_n: n[0] * n[0],
+        c_t: 0.0,
+    });
+    assert!(
+        rel_err(c[(0, 0)], 3.0 / 7.0, 0.0) < 1e-13,
+        "C_1111 = {}",
+        c[(0, 0)]
+    );
+    assert!(
+        rel_err(c[(1, 1)], 3.0 / 35.0, 0.0) < 1e-13,
+        "C_2222 = {}",
+        c[(1, 1)]
+    );
 }
 
 #[test]

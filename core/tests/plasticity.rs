@@ -282,10 +282,31 @@ fn associated_tangent_is_symmetric_non_associated_is_not() {
 /// in the derived factor order; the printed order misses it unless flow is associated.
 #[test]
 fn continuum_tangent_is_the_rate_limit_in_the_derived_order() {
-    let p = mixed_path();
-    for flow in [Flow::Associated, Flow::NonAssociated] {
-        let m = microplane(flow, 1.0, 0.0);
+    // Hardening and softening enter h (eqs. 55, 66) through the slope of Y.
+    // With H ≠ 0 the path is compression with shear, which slides but opens
+    // nothing: an open plane's apex moves with H, which no rate form of the
+    // continuum tangent carries (see `Model::continuum_tangent`).
+    let compressed = path(
+        3.0,
+        [-1.0, 0.2, 0.1, 2.4, 0.0, 1.3],
+        [-0.3, 0.1, 0.0, 1.0, 0.1, 0.5],
+        3,
+    );
+    for (flow, h) in [Flow::Associated, Flow::NonAssociated]
+        .into_iter()
+        .flat_map(|f| [(f, 0.0), (f, 2000.0), (f, -1500.0)])
+    {
+        let p = if h == 0.0 {
+            mixed_path()
+        } else {
+            compressed.clone()
+        };
+        let m = microplane(flow, 1.0, h);
         let (_, at) = run(&m, &p);
+        assert!(
+            h == 0.0 || branches(&at)[2] == 0,
+            "no open plane with H ≠ 0"
+        );
         let dir = p[3] - p[2];
         let tangent = |t: f64| {
             let mut to = m.initial_state();
@@ -305,7 +326,8 @@ fn continuum_tangent_is_the_rate_limit_in_the_derived_order() {
         let e_printed = rel_err_slice(printed.as_slice(), limit.as_slice());
         assert!(
             e_derived < 1e-6,
-            "{flow:?}: derived order off by {e_derived:e}"
+            "{flow:?} H={h}: derived order off by {e_derived:e}, branches {:?}",
+            branches(&at)
         );
         assert!(rel_err_slice(printed.as_slice(), derived.transpose().as_slice()) < 1e-14);
         match flow {
