@@ -13,13 +13,13 @@ pub fn rule_points<const D: usize>(rule: &Rule<D>) -> impl Iterator<Item = (Vect
     rule.iter().map(|(n, w)| (Vector::<D>::from(*n), w))
 }
 
-/// The second-order fabric $\langle\mathbf n\otimes\mathbf n\rangle \approx \sum_c w_c\,\mathbf n_c\otimes\mathbf n_c$.
+/// The second-order fabric $\langle\mathbf n\otimes\mathbf n\rangle \approx \sum_c w_c\,\mathbf n_c\otimes\mathbf n_c$ (eq. 6).
 pub fn second<const D: usize>(rule: impl IntoIterator<Item = (Vector<D>, f64)>) -> Tensor2<D> {
     rule.into_iter()
         .fold(Tensor2::<D>::zeros(), |acc, (n, w)| acc + dyad(&n, &n) * w)
 }
 
-/// The fourth-order fabric $\langle\mathbf n\otimes\mathbf n\otimes\mathbf n\otimes\mathbf n\rangle = \langle\mathbf N\otimes\mathbf N\rangle$ in full index form.
+/// The fourth-order fabric $\langle\mathbf n\otimes\mathbf n\otimes\mathbf n\otimes\mathbf n\rangle = \langle\mathbf N\otimes\mathbf N\rangle$ in full index form (eq. 6).
 pub fn fourth<const D: usize>(rule: impl IntoIterator<Item = (Vector<D>, f64)>) -> Tensor4<D> {
     let mut c = Tensor4::<D>::zero();
     for (n, w) in rule {

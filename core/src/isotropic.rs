@@ -99,7 +99,7 @@ impl Isotropic {
         self.mu
     }
 
-    /// The full-index tensor $\lambda\,\mathbf 1\otimes\mathbf 1 + 2\mu\,\mathcal I$.
+    /// The full-index tensor $\lambda\,\mathbf 1\otimes\mathbf 1 + 2\mu\,\mathcal I$ (eqs. 21, 40).
     pub fn tensor<const D: usize>(&self) -> Tensor4<D> {
         let one = identity::<D>();
         Tensor4::dyad(&one, &one) * self.lambda + Tensor4::sym_identity() * (2.0 * self.mu)

@@ -81,7 +81,8 @@ pub fn microplane_weight(dim: usize) -> (BigRational, Monomial) {
     (int(dim as i64), Monomial::one())
 }
 
-/// The exact forms of `model` in dimension `dim`, derived from [`mean_nn`], [`mean_tt`]
+/// The exact forms of `model` in dimension `dim` (Table 1: eqs. 21–22 for the
+/// contacts, 40 for the microplanes), derived from [`mean_nn`], [`mean_tt`]
 /// and [`project_isotropic`].
 ///
 /// # Errors

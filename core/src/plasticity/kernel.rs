@@ -184,8 +184,10 @@ fn cone_multiplier(law: &Law, phi_trial: f64, gamma_n: f64) -> (f64, f64) {
 }
 
 /// One step of one direction from the committed `(pl_n, pl_t, gamma_n)` to the
-/// kinematic measures `(e_n, e_t)`: the closed-form return map (see the
-/// [module docs](self)); [`Response::tangent`] gives its algorithmic tangent.
+/// kinematic measures `(e_n, e_t)`: the closed-form return map of eqs. 49–56
+/// (contacts) and 60–66 (microplanes), $\Delta\gamma = \Phi^{tr}/h$, with the
+/// apex policy of the [module docs](self); [`Response::tangent`] gives its
+/// algorithmic tangent.
 #[inline(always)]
 pub fn return_map<const D: usize>(
     law: &Law,
