@@ -111,6 +111,26 @@ where
     })
 }
 
+/// Mandel form of $[\mathbf v\otimes\mathbf n]^{sym}$ ($= \mathbf T^T\cdot\mathbf v$ for $\mathbf v\perp\mathbf n$, eqs. 14, 36),
+/// as a plain array for the models' hot loops: $v_in_i$ on the diagonal,
+/// $\tfrac1{\sqrt2}(v_in_j + v_jn_i)$ off it.
+#[inline(always)]
+pub fn sym_dyad<const D: usize, const M: usize>(v: &Vector<D>, n: &Vector<D>) -> [f64; M]
+where
+    Dim<D>: MandelDim<M>,
+{
+    let pairs = <Dim<D> as MandelDim<M>>::PAIRS;
+    // A plain array (nalgebra's `from_fn` is not always inlined here).
+    std::array::from_fn(|k| {
+        let (i, j) = pairs[k];
+        if i == j {
+            v[i] * n[i]
+        } else {
+            std::f64::consts::FRAC_1_SQRT_2 * (v[i] * n[j] + v[j] * n[i])
+        }
+    })
+}
+
 /// The projections of one direction in Mandel form, precomputed once per
 /// direction for the models' hot loops:
 /// $\varepsilon_N = \mathbf N_m\cdot\boldsymbol\varepsilon_m$ and

@@ -1,7 +1,7 @@
 //! Many material points updated in parallel (rayon): one model, one
 //! committed state, one strain and one output slot per point.
 
-use super::model::{Model, State};
+use super::{Model, State};
 use crate::mandel::{Dim, MandelDim, MandelMatrix, MandelVector};
 use rayon::prelude::*;
 

@@ -134,24 +134,24 @@ impl<const D: usize> Response<D> {
                 t: self.t,
             },
             Branch::Sliding => {
-                let (h0, _, inv_h) = law.h0();
                 let inv_h = if self.slope == law.hardening() {
-                    inv_h
+                    law.inv_h()
                 } else {
-                    1.0 / (h0 + self.slope)
+                    1.0 / (law.h0() + self.slope)
                 };
+                let f = sliding_factors(law, mu_n, tan_phi, OverH::Inverse(inv_h));
                 LocalTangent {
-                    p: k_n - k_n * k_n * mu_n * tan_phi * inv_h,
-                    q: -k_n * k_t * mu_n * inv_h,
-                    r: -k_t * k_n * tan_phi * inv_h,
+                    p: f.p,
+                    q: f.q,
+                    r: f.r,
                     beta: k_t * (1.0 - k_t * self.dgamma / self.trial_shear),
-                    delta: k_t - k_t * k_t * inv_h,
+                    delta: f.delta,
                     t: self.t,
                 }
             }
             Branch::Open => LocalTangent {
                 p: 0.0,
-                q: self.slope * law.inverses().2,
+                q: self.slope * law.inv_tan_phi(),
                 r: 0.0,
                 beta: 0.0,
                 delta: 0.0,
@@ -161,11 +161,71 @@ impl<const D: usize> Response<D> {
     }
 }
 
+/// How the sliding factors are divided by the plastic modulus $h$.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum OverH {
+    /// Multiplied by a (cached) $1/h$: the algorithmic tangent of the return map.
+    Inverse(f64),
+    /// Divided by $h$: the continuum tangent.
+    Divide(f64),
+}
+
+impl OverH {
+    #[inline(always)]
+    fn apply(self, x: f64) -> f64 {
+        match self {
+            Self::Inverse(inv_h) => x * inv_h,
+            Self::Divide(h) => x / h,
+        }
+    }
+}
+
+/// The four factors of the sliding tangent that carry $1/h$ (see the
+/// [module docs](self) and eqs. 58, 68).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct SlidingFactors {
+    pub(crate) p: f64,
+    pub(crate) q: f64,
+    pub(crate) r: f64,
+    pub(crate) delta: f64,
+}
+
+/// The factors of $\mathsf D = \mathsf C - (\mathsf C\boldsymbol\mu)\otimes(\mathsf C\boldsymbol\nu)/h$ in
+/// the five-scalar form, with normal components `left_n` of the left
+/// (stress-side) factor and `right_n` of the right (strain-side) one:
+/// $p = k_N - k_N^2\,l_N r_N/h$, $q = -k_Nk_T\,l_N/h$, $r = -k_Tk_N\,r_N/h$,
+/// $\delta = k_T - k_T^2/h$. The return map's tangent takes $(l_N, r_N) = (\mu_N, \tan\varphi)$
+/// (the derived order); the continuum tangent takes either order ([`super::FactorOrder`]).
+///
+/// Each caller keeps its rounding (states and tangents are bit-identical to
+/// what they were before this function existed): [`OverH::Inverse`]
+/// multiplies by $1/h$ and forms $q$ as $(-k_Nk_T)\,l_N$, [`OverH::Divide`]
+/// divides by $h$ and forms it as $(-k_Nl_N)\,k_T$.
+#[inline(always)]
+pub(crate) fn sliding_factors(
+    law: &Law,
+    left_n: f64,
+    right_n: f64,
+    over_h: OverH,
+) -> SlidingFactors {
+    let (k_n, k_t) = (law.k_n(), law.k_t());
+    let q = match over_h {
+        OverH::Inverse(_) => -k_n * k_t * left_n,
+        OverH::Divide(_) => -k_n * left_n * k_t,
+    };
+    SlidingFactors {
+        p: k_n - over_h.apply(k_n * k_n * left_n * right_n),
+        q: over_h.apply(q),
+        r: over_h.apply(-k_t * k_n * right_n),
+        delta: k_t - over_h.apply(k_t * k_t),
+    }
+}
+
 /// $\Delta\gamma$ solving $\Phi^{tr} - (h_0 + H)\Delta\gamma = 0$ with the yield
 /// stress floored at zero, and the hardening slope in force after it.
 #[inline(always)]
 fn cone_multiplier(law: &Law, phi_trial: f64, gamma_n: f64) -> (f64, f64) {
-    let (_, inv_h0, inv_h) = law.h0();
+    let (inv_h0, inv_h) = (law.inv_h0(), law.inv_h());
     let h = law.hardening();
     if h >= 0.0 {
         return (phi_trial * inv_h, h);
@@ -286,7 +346,7 @@ pub(crate) fn return_from_trial<const D: usize>(
             slope: 0.0,
         };
     }
-    let (inv_kn, inv_kt, inv_tan) = law.inverses();
+    let (inv_kn, inv_kt, inv_tan) = (law.inv_k_n(), law.inv_k_t(), law.inv_tan_phi());
     let (dg, slope) = cone_multiplier(law, phi_trial, gamma_n);
     let t = if r_norm > 0.0 {
         st_tr * (1.0 / r_norm)

@@ -89,9 +89,26 @@ pub struct Law {
     y0: f64,
     h: f64,
     flow: Flow,
-    /// Derived once for the hot loop: $1/k_N$, $1/k_T$, $1/\tan\varphi$,
-    /// $h_0 = k_T + \tan\varphi\,k_N\mu_N$, $1/h_0$, $1/(h_0 + H)$.
-    cache: [f64; 6],
+    /// Derived once for the hot loop.
+    derived: Derived,
+}
+
+/// The quantities of a [`Law`] that the return map would otherwise recompute
+/// (or divide by) for every direction and step.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct Derived {
+    /// $1/k_N$.
+    inv_k_n: f64,
+    /// $1/k_T$.
+    inv_k_t: f64,
+    /// $1/\tan\varphi$.
+    inv_tan_phi: f64,
+    /// $h_0 = \boldsymbol\nu\cdot\mathsf C\boldsymbol\mu = k_T + \tan\varphi\,k_N\mu_N$ (eqs. 55, 66).
+    h0: f64,
+    /// $1/h_0$.
+    inv_h0: f64,
+    /// $1/(h_0 + H)$.
+    inv_h: f64,
 }
 
 fn stiffness(name: &'static str, value: f64) -> Result<f64, LawError> {
@@ -132,7 +149,7 @@ impl Law {
             y0: yield_stress,
             h: 0.0,
             flow,
-            cache: [0.0; 6],
+            derived: Derived::default(),
         }
         .derive())
     }
@@ -161,35 +178,55 @@ impl Law {
     }
 
     fn derive(self) -> Self {
-        let mu_n = match self.flow {
-            Flow::Associated => self.tan_phi,
-            Flow::NonAssociated => 0.0,
-        };
-        let h0 = self.k_t + self.tan_phi * self.k_n * mu_n;
+        let h0 = self.k_t + self.tan_phi * self.k_n * self.mu_n();
         Self {
-            cache: [
-                1.0 / self.k_n,
-                1.0 / self.k_t,
-                1.0 / self.tan_phi,
+            derived: Derived {
+                inv_k_n: 1.0 / self.k_n,
+                inv_k_t: 1.0 / self.k_t,
+                inv_tan_phi: 1.0 / self.tan_phi,
                 h0,
-                1.0 / h0,
-                1.0 / (h0 + self.h),
-            ],
+                inv_h0: 1.0 / h0,
+                inv_h: 1.0 / (h0 + self.h),
+            },
             ..self
         }
     }
 
-    /// $h_0 = \boldsymbol\nu\cdot\mathsf C\boldsymbol\mu = k_T + \tan\varphi\,k_N\mu_N$ (eqs. 55, 66), and its inverse
-    /// together with $1/(h_0 + H)$.
+    /// $h_0 = \boldsymbol\nu\cdot\mathsf C\boldsymbol\mu = k_T + \tan\varphi\,k_N\mu_N$ (eqs. 55, 66),
+    /// the plastic modulus without hardening.
     #[inline]
-    pub(crate) fn h0(&self) -> (f64, f64, f64) {
-        (self.cache[3], self.cache[4], self.cache[5])
+    pub(crate) fn h0(&self) -> f64 {
+        self.derived.h0
     }
 
-    /// $1/k_N$, $1/k_T$ and $1/\tan\varphi$.
+    /// $1/h_0$.
     #[inline]
-    pub(crate) fn inverses(&self) -> (f64, f64, f64) {
-        (self.cache[0], self.cache[1], self.cache[2])
+    pub(crate) fn inv_h0(&self) -> f64 {
+        self.derived.inv_h0
+    }
+
+    /// $1/h = 1/(h_0 + H)$, the inverse plastic modulus with the law's hardening (eqs. 55, 66).
+    #[inline]
+    pub(crate) fn inv_h(&self) -> f64 {
+        self.derived.inv_h
+    }
+
+    /// $1/k_N$.
+    #[inline]
+    pub(crate) fn inv_k_n(&self) -> f64 {
+        self.derived.inv_k_n
+    }
+
+    /// $1/k_T$.
+    #[inline]
+    pub(crate) fn inv_k_t(&self) -> f64 {
+        self.derived.inv_k_t
+    }
+
+    /// $1/\tan\varphi$.
+    #[inline]
+    pub(crate) fn inv_tan_phi(&self) -> f64 {
+        self.derived.inv_tan_phi
     }
 
     /// Normal stiffness $k_N$ (or $C_N$).

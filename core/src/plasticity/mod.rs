@@ -19,9 +19,16 @@
 
 pub mod batch;
 pub mod kernel;
+pub mod kuhn_tucker;
 pub mod law;
 pub mod model;
+pub mod state;
+pub mod tangent;
+mod update;
 
 pub use kernel::{Branch, LocalTangent, Response};
+pub use kuhn_tucker::KuhnTucker;
 pub use law::{Flow, Law, LawError, compressive};
-pub use model::{Contact, FactorOrder, GeometryError, KuhnTucker, Model, State};
+pub use model::{Contact, GeometryError, Model};
+pub use state::State;
+pub use tangent::FactorOrder;
