@@ -11,8 +11,8 @@
 //! $\ell^1$ sense.
 
 use mohr_core::driver::{DriveError, History, LoadPath, Options, drive, standard};
-use mohr_core::granular::normal_tangential_parts;
 use mohr_core::plasticity::{Flow, Law, LawError, Model};
+use mohr_core::projection::normal_tangential_parts;
 use mohr_core::{NormalTangential, SplitError, Tensor2, Vector};
 use mohr_quadrature::{QuadratureError, Rule, registry};
 use thiserror::Error;

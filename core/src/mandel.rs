@@ -7,7 +7,7 @@
 //!
 //! Component order: $D=2$: $(11, 22, 12)$; $D=3$: $(11, 22, 33, 23, 13, 12)$.
 
-use crate::tensor2::{Tensor2, Vector};
+use crate::tensor2::{Tensor2, Vector, kronecker as d};
 use crate::tensor4::Tensor4;
 use nalgebra::{SMatrix, SVector};
 use std::f64::consts::SQRT_2;
@@ -49,8 +49,58 @@ where
     <Dim<D> as MandelDim<M>>::PAIRS
 }
 
-fn scale((i, j): (usize, usize)) -> f64 {
+/// The Mandel scale of the index pair $(i, j)$: $1$ on the diagonal, $\sqrt2$ off it.
+#[inline]
+pub fn pair_scale((i, j): (usize, usize)) -> f64 {
     if i == j { 1.0 } else { SQRT_2 }
+}
+
+/// The Mandel scale of component `a` in dimension `D` ([`pair_scale`] of its pair).
+#[inline]
+pub fn component_scale<const D: usize, const M: usize>(a: usize) -> f64
+where
+    Dim<D>: MandelDim<M>,
+{
+    pair_scale(pairs::<D, M>()[a])
+}
+
+/// The names of the Mandel components of dimension `D`, in Mandel order, by
+/// their tensor indices: `"11"`, `"22"`, `"33"`, `"23"`, `"13"`, `"12"` ($D = 3$).
+pub fn component_names<const D: usize, const M: usize>() -> [String; M]
+where
+    Dim<D>: MandelDim<M>,
+{
+    pairs::<D, M>().map(|(i, j)| format!("{}{}", i + 1, j + 1))
+}
+
+/// The Mandel component `a` of a tensor component value (×√2 off the diagonal).
+pub fn to_mandel<const D: usize, const M: usize>(a: usize, value: f64) -> f64
+where
+    Dim<D>: MandelDim<M>,
+{
+    value * component_scale::<D, M>(a)
+}
+
+/// The tensor component value of Mandel component `a` (÷√2 off the diagonal).
+pub fn from_mandel<const D: usize, const M: usize>(a: usize, value: f64) -> f64
+where
+    Dim<D>: MandelDim<M>,
+{
+    value / component_scale::<D, M>(a)
+}
+
+/// The Mandel vector of $\mathbf l\otimes\mathbf l$: $s_a\,l_il_j$ for the pair $(i, j)$
+/// of component $a$ ($\mathbf N = \mathbf n\otimes\mathbf n$ for a unit $\mathbf l$, eq. 5).
+#[inline(always)]
+pub fn dyad<const D: usize, const M: usize>(l: &Vector<D>) -> MandelVector<M>
+where
+    Dim<D>: MandelDim<M>,
+{
+    let p = pairs::<D, M>();
+    MandelVector::<M>::from_fn(|a, _| {
+        let (i, j) = p[a];
+        pair_scale(p[a]) * l[i] * l[j]
+    })
 }
 
 /// Mandel components of the symmetric part of `t`.
@@ -61,7 +111,7 @@ where
     let p = pairs::<D, M>();
     MandelVector::<M>::from_fn(|a, _| {
         let (i, j) = p[a];
-        scale(p[a]) * 0.5 * (t[(i, j)] + t[(j, i)])
+        pair_scale(p[a]) * 0.5 * (t[(i, j)] + t[(j, i)])
     })
 }
 
@@ -72,7 +122,7 @@ where
 {
     let mut t = Tensor2::<D>::zeros();
     for (a, &(i, j)) in pairs::<D, M>().iter().enumerate() {
-        let x = v[a] / scale((i, j));
+        let x = v[a] / pair_scale((i, j));
         t[(i, j)] = x;
         t[(j, i)] = x;
     }
@@ -91,7 +141,7 @@ where
         let ((i, j), (k, l)) = (p[a], p[b]);
         let c = &c.0;
         let avg = 0.25 * (c[i][j][k][l] + c[j][i][k][l] + c[i][j][l][k] + c[j][i][l][k]);
-        scale(p[a]) * scale(p[b]) * avg
+        pair_scale(p[a]) * pair_scale(p[b]) * avg
     })
 }
 
@@ -107,7 +157,7 @@ where
     };
     Tensor4::from_fn(|i, j, k, l| {
         let (a, b) = (index(i, j), index(k, l));
-        m[(a, b)] / (scale(p[a]) * scale(p[b]))
+        m[(a, b)] / (pair_scale(p[a]) * pair_scale(p[b]))
     })
 }
 
@@ -153,12 +203,11 @@ where
     /// Projections of the unit direction `n` (not normalized here).
     pub fn new(n: &Vector<D>) -> Self {
         let p = pairs::<D, M>();
-        let normal = MandelVector::<M>::from_fn(|a, _| scale(p[a]) * n[p[a].0] * n[p[a].1]);
+        let normal = dyad::<D, M>(n);
         // (ε·n)_i = Σ_a E_ia ε_a with E_ia = δ_ij n_j for a = (j,j) and
         // (δ_ij n_k + δ_ik n_j)/√2 for a = (j,k), j < k.
         let en = SMatrix::<f64, D, M>::from_fn(|i, a| {
             let (j, k) = p[a];
-            let d = |x: usize, y: usize| f64::from(u8::from(x == y));
             if j == k {
                 d(i, j) * n[j]
             } else {

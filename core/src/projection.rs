@@ -1,7 +1,8 @@
 //! The normal and tangential projections of a direction $\mathbf n$ (eq. 5)
-//! in full index form, and the fourth-order products integrated in eq. 7.
+//! in full index form, the split of a vector into its normal and tangential
+//! parts (eqs. 3–4, 9), and the fourth-order products integrated in eq. 7.
 
-use crate::tensor2::{Tensor2, Vector, dyad};
+use crate::tensor2::{Tensor2, Vector, dyad, kronecker as d};
 use crate::tensor3::Tensor3;
 use crate::tensor4::Tensor4;
 
@@ -15,7 +16,6 @@ pub fn normal<const D: usize>(n: &Vector<D>) -> Tensor2<D> {
 /// in components $T_{ijk} = \tfrac12(n_j\delta_{ik} + n_k\delta_{ij}) - n_in_jn_k$,
 /// so that $\boldsymbol\varepsilon_T = \mathbf T:\boldsymbol\varepsilon = \boldsymbol\varepsilon\cdot\mathbf n - (\mathbf n\cdot\boldsymbol\varepsilon\cdot\mathbf n)\,\mathbf n$ (eqs. 4, 29).
 pub fn tangential<const D: usize>(n: &Vector<D>) -> Tensor3<D> {
-    let d = |a: usize, b: usize| f64::from(u8::from(a == b));
     Tensor3::from_fn(|i, j, k| 0.5 * (n[j] * d(i, k) + n[k] * d(i, j)) - n[i] * n[j] * n[k])
 }
 
@@ -28,6 +28,15 @@ pub fn normal_part<const D: usize>(n: &Vector<D>, e: &Tensor2<D>) -> f64 {
 pub fn tangential_part<const D: usize>(n: &Vector<D>, e: &Tensor2<D>) -> Vector<D> {
     let en = e * n;
     en - n * n.dot(&en)
+}
+
+/// The normal and tangential parts of a vector on the unit normal `n` (eqs. 3, 9):
+/// $a_N = \mathbf a\cdot\mathbf n$, $\mathbf a_T = \mathbf a - a_N\mathbf n$
+/// (for $\mathbf a = \boldsymbol\varepsilon\cdot\mathbf n$ these are $\varepsilon_N$ and $\boldsymbol\varepsilon_T$, eqs. 4, 29).
+#[inline]
+pub fn normal_tangential_parts<const D: usize>(n: &Vector<D>, a: &Vector<D>) -> (f64, Vector<D>) {
+    let a_n = a.dot(n);
+    (a_n, a - n * a_n)
 }
 
 /// $\mathbf N\otimes\mathbf N$, the normal part of the stiffness density (eqs. 16, 38).

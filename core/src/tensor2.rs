@@ -9,6 +9,12 @@ pub type Vector<const D: usize> = SVector<f64, D>;
 /// A second-order tensor of $\mathbb R^{D\times D}$, general or symmetric.
 pub type Tensor2<const D: usize> = SMatrix<f64, D, D>;
 
+/// The Kronecker delta $\delta_{ij}$: 1 if `i == j`, else 0.
+#[inline]
+pub fn kronecker(i: usize, j: usize) -> f64 {
+    f64::from(u8::from(i == j))
+}
+
 /// The second-order unit tensor $\mathbf 1$, $1_{ij} = \delta_{ij}$.
 pub fn identity<const D: usize>() -> Tensor2<D> {
     Tensor2::<D>::identity()

@@ -1,7 +1,7 @@
 //! Fourth-order tensors in full index form: identities, products and
 //! symmetry checks. The reference against which the Mandel fast path is tested.
 
-use crate::tensor2::{Tensor2, identity};
+use crate::tensor2::{Tensor2, identity, kronecker as d};
 use crate::tensor3::Tensor3;
 use std::ops::{Add, Mul, Sub};
 
@@ -32,7 +32,6 @@ impl<const D: usize> Tensor4<D> {
 
     /// The symmetric fourth-order unit $\mathcal I_{ijkl} = \tfrac12(\delta_{ik}\delta_{jl} + \delta_{il}\delta_{jk})$ (eq. 5).
     pub fn sym_identity() -> Self {
-        let d = |a: usize, b: usize| f64::from(u8::from(a == b));
         Self::from_fn(|i, j, k, l| 0.5 * (d(i, k) * d(j, l) + d(i, l) * d(j, k)))
     }
 

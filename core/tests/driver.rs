@@ -2,8 +2,9 @@
 //! tangent (quadratic convergence on a plastic step), step cutting and typed
 //! errors, load paths as data.
 
+use mohr_core::driver::History;
 use mohr_core::driver::{DriveError, LoadPath, Options, PathError, drive, drive_into, standard};
-use mohr_core::driver::{History, from_mandel};
+use mohr_core::mandel::from_mandel;
 use mohr_core::plasticity::{Flow, Law, Model};
 use mohr_core::{Isotropic, NormalTangential, Vector};
 

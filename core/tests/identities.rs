@@ -357,7 +357,7 @@ fn fabric_tensors_of_an_exact_rule_are_the_isotropic_moments() {
     let rule = mohr_quadrature::sphere("lebedev:17").unwrap();
     let second = mohr_core::fabric::second(mohr_core::fabric::rule_points(&rule));
     let fourth = mohr_core::fabric::fourth(mohr_core::fabric::rule_points(&rule));
-    let d = |a: usize, b: usize| f64::from(u8::from(a == b));
+    let d = mohr_core::tensor2::kronecker;
     for i in 0..3 {
         for j in 0..3 {
             assert!((second[(i, j)] - d(i, j) / 3.0).abs() < 1e-15);

@@ -29,9 +29,8 @@
 //! output directory, each through a temporary file renamed over the target.
 
 use super::Failure;
-use mohr_core::driver::{
-    DriveError, History, LoadPath, Options, Segment, component_names, drive_observed, from_mandel,
-};
+use mohr_core::driver::{DriveError, History, LoadPath, Options, Segment, drive_observed};
+use mohr_core::mandel::{component_names, from_mandel};
 use mohr_core::plasticity::{Flow, Law, LawError, Model};
 use mohr_core::{Isotropic, ModuliError, NormalTangential};
 use mohr_quadrature::registry;

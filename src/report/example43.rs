@@ -9,7 +9,7 @@ use crate::study::{
     ANGLE_TOLERANCE, AXIAL_STRAIN, Case, Example43, FINE_RULE, FRICTION, GROWTH_MARGIN, Measure,
     POISSON, Problem, RULE, SHEAR_STRAIN, STEPS, YOUNG,
 };
-use mohr_core::driver::from_mandel;
+use mohr_core::mandel::from_mandel;
 use std::fmt::Write as _;
 
 fn fail(reason: impl ToString) -> ReportError {

@@ -2,8 +2,7 @@
 //! and the fractions of sliding and open directions; at the end, the
 //! per-direction multiplier $\gamma$ and opening.
 
-use super::path::{component_names, from_mandel};
-use crate::mandel::{Dim, MandelDim, MandelVector};
+use crate::mandel::{Dim, MandelDim, MandelVector, component_names, from_mandel};
 use serde::Serialize;
 use std::fmt::Write;
 

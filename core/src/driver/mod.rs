@@ -24,9 +24,7 @@ mod path;
 
 pub use history::{History, Record};
 pub use newton::{DriveError, Options, drive, drive_into, drive_observed};
-pub use path::{
-    LoadPath, PathError, Resolved, Segment, component_names, from_mandel, standard, to_mandel,
-};
+pub use path::{LoadPath, PathError, Resolved, Segment, standard};
 
 #[doc(no_inline)]
 pub use crate::plasticity::Model;

@@ -17,10 +17,9 @@
 //! stress; within a segment it moves linearly, in `steps` equal increments,
 //! from its value at the segment's start to the target.
 
-use crate::mandel::{Dim, MandelDim, MandelVector};
+use crate::mandel::{Dim, MandelDim, MandelVector, component_names, to_mandel};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
-use std::f64::consts::SQRT_2;
 use thiserror::Error;
 
 /// A load path that cannot be run, with where it is wrong and what to write instead.
@@ -119,38 +118,6 @@ pub struct Resolved<const M: usize> {
     pub stress_controlled: [bool; M],
     /// Target of each Mandel component (strain or stress as controlled).
     pub target: MandelVector<M>,
-}
-
-/// The names of the Mandel components of dimension `D`, in Mandel order.
-pub fn component_names<const D: usize, const M: usize>() -> [String; M]
-where
-    Dim<D>: MandelDim<M>,
-{
-    <Dim<D> as MandelDim<M>>::PAIRS.map(|(i, j)| format!("{}{}", i + 1, j + 1))
-}
-
-fn mandel_scale<const D: usize, const M: usize>(a: usize) -> f64
-where
-    Dim<D>: MandelDim<M>,
-{
-    let (i, j) = <Dim<D> as MandelDim<M>>::PAIRS[a];
-    if i == j { 1.0 } else { SQRT_2 }
-}
-
-/// The Mandel component `a` of a tensor component value (×√2 off the diagonal).
-pub fn to_mandel<const D: usize, const M: usize>(a: usize, value: f64) -> f64
-where
-    Dim<D>: MandelDim<M>,
-{
-    value * mandel_scale::<D, M>(a)
-}
-
-/// The tensor component value of Mandel component `a` (÷√2 off the diagonal).
-pub fn from_mandel<const D: usize, const M: usize>(a: usize, value: f64) -> f64
-where
-    Dim<D>: MandelDim<M>,
-{
-    value / mandel_scale::<D, M>(a)
 }
 
 impl LoadPath {

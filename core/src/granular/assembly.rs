@@ -1,7 +1,8 @@
 //! An assembly of contacts in a volume: the stress from measured forces
 //! (eq. 12), the coordination number and per-contact force statistics.
 
-use super::contact::{Contact, GranularError, finite_vector, normal_tangential_parts};
+use super::contact::{Contact, GranularError, finite_vector};
+use crate::projection::normal_tangential_parts;
 use crate::tensor2::{Tensor2, Vector, skew, sym};
 use nalgebra::SMatrix;
 use std::collections::HashSet;

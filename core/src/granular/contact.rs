@@ -2,6 +2,7 @@
 //! force; its Voigt kinematics (eqs. 1–4) and linear contact law (eqs. 8–9);
 //! the sign convention shared with DEM codes; the typed input errors.
 
+use crate::projection::normal_tangential_parts;
 use crate::tensor2::{Tensor2, Vector};
 use mohr_quadrature::QuadratureError;
 use std::ops::Neg;
@@ -232,11 +233,4 @@ impl<const D: usize> Contact<D> {
         let (dl_n, dl_t) = self.displacement_parts(eps);
         Some(self.normal() * (k_n * dl_n) + dl_t * k_t)
     }
-}
-
-/// The normal and tangential parts of a vector on the unit normal `n` (eqs. 3, 9):
-/// $a_N = \mathbf a\cdot\mathbf n$, $\mathbf a_T = \mathbf a - a_N\mathbf n$.
-pub fn normal_tangential_parts<const D: usize>(n: &Vector<D>, a: &Vector<D>) -> (f64, Vector<D>) {
-    let a_n = a.dot(n);
-    (a_n, a - n * a_n)
 }

@@ -10,7 +10,7 @@ pub mod random;
 pub mod voigt;
 
 pub use assembly::{Assembly, Cell, ForceStats, ForceStress};
-pub use contact::{Contact, GranularError, dem_to_mohr, normal_tangential_parts};
+pub use contact::{Contact, GranularError, dem_to_mohr};
 pub use continuum::{ContactStiffness, Packing};
 pub use random::{MonteCarlo, Radii, RandomIsotropic};
 pub use voigt::Homogenized;

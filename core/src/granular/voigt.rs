@@ -13,9 +13,8 @@
 
 use super::assembly::{Assembly, ForceStress, StressSum};
 use crate::mandel::{self, Dim, MandelDim, MandelMatrix, MandelVector};
-use crate::tensor2::{Tensor2, Vector};
+use crate::tensor2::{Tensor2, kronecker as d};
 use crate::tensor4::Tensor4;
-use std::f64::consts::SQRT_2;
 
 /// Everything the homogenization of an assembly gives, in one pass.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -36,20 +35,6 @@ pub struct Homogenized<const D: usize, const M: usize> {
     pub coordination: Option<f64>,
 }
 
-/// The Mandel vector of $\mathbf l\otimes\mathbf l$.
-#[inline(always)]
-fn mandel_dyad<const D: usize, const M: usize>(l: &Vector<D>) -> MandelVector<M>
-where
-    Dim<D>: MandelDim<M>,
-{
-    let p = <Dim<D> as MandelDim<M>>::PAIRS;
-    MandelVector::<M>::from_fn(|a, _| {
-        let (i, j) = p[a];
-        let s = if i == j { 1.0 } else { SQRT_2 };
-        s * l[i] * l[j]
-    })
-}
-
 /// The Mandel matrix of the minor-symmetric part of $\delta_{ik}B_{jl}$, i.e.
 /// $\mathbf E^T\mathbf E$ summed with the weights $\mathbf B = \sum_c k_T^c\mathbf l^c\otimes\mathbf l^c$.
 fn delta_b<const D: usize, const M: usize>(b: &MandelVector<M>) -> MandelMatrix<M>
@@ -57,7 +42,6 @@ where
     Dim<D>: MandelDim<M>,
 {
     let b: Tensor2<D> = mandel::to_tensor2::<D, M>(b);
-    let d = |x: usize, y: usize| f64::from(u8::from(x == y));
     mandel::from_tensor4::<D, M>(&Tensor4::from_fn(|i, j, k, l| d(i, k) * b[(j, l)]))
 }
 
@@ -89,7 +73,7 @@ impl<const D: usize> Assembly<D> {
         for c in self.contacts() {
             let l = c.branch();
             let inv = 1.0 / l.norm_squared();
-            let v = mandel_dyad::<D, M>(l);
+            let v = mandel::dyad::<D, M>(l);
             let (w4, wr) = match c.stiffness() {
                 Some((k_n, k_t)) => {
                     b += v * k_t;

@@ -24,8 +24,8 @@
 use super::law::Law;
 use super::state::State;
 use super::update::Lanes;
-use crate::granular::normal_tangential_parts;
 use crate::mandel::{Dim, MandelDim, MandelMatrix, Projections};
+use crate::projection::normal_tangential_parts;
 use crate::tensor2::{Tensor2, Vector};
 use mohr_quadrature::Rule;
 use thiserror::Error;

@@ -7,7 +7,7 @@ use super::law::Law;
 use super::model::{Model, project};
 use super::state::State;
 use crate::mandel::{self, Dim, MandelDim, MandelMatrix, MandelVector};
-use crate::tensor2::{Tensor2, Vector};
+use crate::tensor2::{Tensor2, Vector, kronecker as d};
 use nalgebra::Vector3;
 
 /// How the yield normal and the flow direction are ordered in the dyadic
@@ -230,21 +230,13 @@ where
             // L(m2)_ab = s_a s_b ¼(δ_ik M_jl + δ_il M_jk + δ_jk M_il + δ_jl M_ik).
             let pairs = <Dim<D> as MandelDim<M>>::PAIRS;
             let m = &self.m2;
-            let d = |x: usize, y: usize| f64::from(u8::from(x == y));
-            let sc = |(x, y): (usize, usize)| {
-                if x == y {
-                    1.0
-                } else {
-                    std::f64::consts::SQRT_2
-                }
-            };
             for (a, &(i, j)) in pairs.iter().enumerate() {
                 for (b, &(k, l)) in pairs.iter().enumerate() {
                     let v = d(i, k) * m[(j, l)]
                         + d(i, l) * m[(j, k)]
                         + d(j, k) * m[(i, l)]
                         + d(j, l) * m[(i, k)];
-                    c[(a, b)] += 0.25 * sc((i, j)) * sc((k, l)) * v;
+                    c[(a, b)] += 0.25 * mandel::pair_scale((i, j)) * mandel::pair_scale((k, l)) * v;
                 }
             }
         }
