@@ -11,11 +11,11 @@
 //! dispatched to AVX2 when the CPU has it; the results are the same bits.
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use mohr_core::plasticity::{Flow, Law, Model, State};
+use mohr_core::plasticity::{Flow, Law, Model, Model3, State3};
 use mohr_core::{Isotropic, MandelMatrix, MandelVector, NormalTangential};
 use std::hint::black_box;
 
-fn model(name: &str) -> Model<3, 6> {
+fn model(name: &str) -> Model3 {
     let c = NormalTangential::from_isotropic(&Isotropic::from_young_poisson(30000.0, 0.2).unwrap())
         .unwrap();
     let law = Law::new(c.c_n, c.c_t, 30.0, 0.0, Flow::NonAssociated).unwrap();
@@ -24,7 +24,7 @@ fn model(name: &str) -> Model<3, 6> {
 }
 
 /// A committed mixed state and the next strain.
-fn state(m: &Model<3, 6>) -> (State<3>, MandelVector<6>) {
+fn state(m: &Model3) -> (State3, MandelVector<6>) {
     let step = MandelVector::<6>::from([-1.0, 0.35, 0.1, 0.3, -0.2, 0.5]) * 1e-4;
     let mut from = m.initial_state();
     let mut to = m.initial_state();

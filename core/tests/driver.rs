@@ -5,10 +5,10 @@
 use mohr_core::driver::History;
 use mohr_core::driver::{DriveError, LoadPath, Options, PathError, drive, drive_into, standard};
 use mohr_core::mandel::from_mandel;
-use mohr_core::plasticity::{Flow, Law, Model};
+use mohr_core::plasticity::{Flow, Law, Model, Model3};
 use mohr_core::{Isotropic, NormalTangential, Vector};
 
-fn model(flow: Flow, y: f64) -> Model<3, 6> {
+fn model(flow: Flow, y: f64) -> Model3 {
     let c = NormalTangential::from_isotropic(&Isotropic::from_young_poisson(30000.0, 0.2).unwrap())
         .unwrap();
     let law = Law::new(c.c_n, c.c_t, 30.0, y, flow).unwrap();
@@ -22,7 +22,7 @@ fn model(flow: Flow, y: f64) -> Model<3, 6> {
 
 /// The stress scale of the convergence test (`Options::tolerance`):
 /// $\max(\lVert\boldsymbol\sigma\rVert_\infty, |\text{prescribed}|, \max|\mathcal C^{el}|\,\lVert\boldsymbol\varepsilon\rVert_\infty)$.
-fn scale(m: &Model<3, 6>, r: &mohr_core::driver::Record<6>, prescribed: f64) -> f64 {
+fn scale(m: &Model3, r: &mohr_core::driver::Record<6>, prescribed: f64) -> f64 {
     r.stress
         .amax()
         .max(prescribed)

@@ -15,7 +15,9 @@ use mohr_core::check::rel_err_slice;
 use mohr_core::granular::continuum::Packing;
 use mohr_core::mandel::{self, MandelMatrix, MandelVector};
 use mohr_core::plasticity::kernel::return_map;
-use mohr_core::plasticity::{Branch, Contact, FactorOrder, Flow, Law, Model, State};
+use mohr_core::plasticity::{
+    Branch, ContactGroup, FactorOrder, Flow, Law, Model, Model2, Model3, State,
+};
 use mohr_core::{Isotropic, NormalTangential, Tensor2, Vector};
 use proptest::prelude::*;
 
@@ -41,22 +43,22 @@ fn points3(name: &str) -> Vec<(Vector<3>, f64)> {
         .collect()
 }
 
-fn microplane(flow: Flow, y: f64, h: f64) -> Model<3, 6> {
+fn microplane(flow: Flow, y: f64, h: f64) -> Model3 {
     Model::microplane(points3("bazant-oh:21"), law(flow, y, h)).unwrap()
 }
 
 /// Contacts of a 2-D assembly on 16 equally spaced directions with unequal
 /// branch lengths and multiplicities.
-fn assembly2(flow: Flow) -> Model<2, 3> {
+fn assembly2(flow: Flow) -> Model2 {
     assembly2n(flow, 16)
 }
 
 /// As [`assembly2`] on `n` directions.
-fn assembly2n(flow: Flow, n: usize) -> Model<2, 3> {
-    let contacts: Vec<Contact<2>> = (0..n)
+fn assembly2n(flow: Flow, n: usize) -> Model2 {
+    let contacts: Vec<ContactGroup<2>> = (0..n)
         .map(|i| {
             let a = std::f64::consts::PI * (i as f64 + 0.3) / n as f64;
-            Contact {
+            ContactGroup {
                 normal: [a.cos(), a.sin()],
                 length: 1.0 + 0.1 * (i % 3) as f64,
                 multiplicity: 2.0 + (i % 5) as f64,
@@ -367,28 +369,21 @@ fn unloading_from_a_plastic_state_returns_the_elastic_tangent() {
 /// at every step.
 #[test]
 fn table_2_assembly_equals_microplanes_step_by_step() {
-    let pts = points3("bazant-oh:37");
+    let sphere = mohr_quadrature::sphere("bazant-oh:37").unwrap();
+    let rule = sphere.directions().unwrap();
     let c = moduli(0.15);
-    let (n, r, v) = (5000.0, 0.37, 12.5);
+    let r = 0.37;
     for flow in [Flow::Associated, Flow::NonAssociated] {
-        let mp = Model::microplane(pts.clone(), Law::coulomb(c.c_n, c.c_t, 30.0, flow).unwrap())
+        let mp = Model::microplane_on_rule(rule, Law::coulomb(c.c_n, c.c_t, 30.0, flow).unwrap())
             .unwrap();
         let packing = Packing {
-            contacts: n,
+            contacts: 5000.0,
             radius: r,
-            volume: v,
+            volume: 12.5,
         };
         let ks = packing.from_microplane::<3>(&c);
         let k = Law::coulomb(ks.k_n, ks.k_t, 30.0, flow).unwrap();
-        let contacts: Vec<Contact<3>> = pts
-            .iter()
-            .map(|(p, w)| Contact {
-                normal: (*p).into(),
-                length: 2.0 * r,
-                multiplicity: n * w,
-            })
-            .collect();
-        let asm = Model::assembly(&contacts, v, k).unwrap();
+        let asm = Model::assembly_on_rule(rule, &packing, k).unwrap();
         let (mut fm, mut tm) = (mp.initial_state(), mp.initial_state());
         let (mut fa, mut ta) = (asm.initial_state(), asm.initial_state());
         let mut seen = [0; 3];
@@ -572,33 +567,24 @@ fn batch_update_equals_serial_updates() {
 /// models (eq. 47 for microplanes, eq. 16 for the assembly on a rule).
 #[test]
 fn elastic_tangents_are_those_of_the_elastic_models() {
+    let sphere = mohr_quadrature::sphere("bazant-oh:37").unwrap();
+    let rule = sphere.directions().unwrap();
     let pts = points3("bazant-oh:37");
     let c = moduli(0.15);
-    let mp = Model::microplane(
-        pts.clone(),
+    let mp = Model::microplane_on_rule(
+        rule,
         Law::coulomb(c.c_n, c.c_t, 30.0, Flow::Associated).unwrap(),
     )
     .unwrap();
     let reference = mohr_core::microplane::elastic::homogenize::<3, 6>(pts.clone(), &c);
     assert!(rel_err_slice(mp.elastic_tangent().as_slice(), reference.as_slice()) < 1e-13);
-    let packing = Packing {
-        contacts: pts.len() as f64,
-        radius: 0.4,
-        volume: 3.0,
-    };
+    // The packing that `Assembly::on_rule` builds: N = the number of points.
+    let packing = Packing::new(pts.len(), 0.4, 3.0).unwrap();
     let ks = packing.from_microplane::<3>(&c);
     let dem = mohr_core::granular::Assembly::on_rule(pts.clone(), 0.4, 3.0, &ks).unwrap();
-    let contacts: Vec<Contact<3>> = pts
-        .iter()
-        .map(|(p, w)| Contact {
-            normal: (*p).into(),
-            length: 0.8,
-            multiplicity: pts.len() as f64 * w,
-        })
-        .collect();
-    let asm = Model::assembly(
-        &contacts,
-        3.0,
+    let asm = Model::assembly_on_rule(
+        rule,
+        &packing,
         Law::coulomb(ks.k_n, ks.k_t, 30.0, Flow::Associated).unwrap(),
     )
     .unwrap();

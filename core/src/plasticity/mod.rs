@@ -29,6 +29,15 @@ mod update;
 pub use kernel::{Branch, LocalTangent, Response};
 pub use kuhn_tucker::KuhnTucker;
 pub use law::{Flow, Law, LawError, compressive};
-pub use model::{Contact, GeometryError, Model};
+pub use model::{ContactGroup, GeometryError, Model};
+
+/// The model in three dimensions (Mandel size 6).
+pub type Model3 = Model<3, 6>;
+/// The model in two dimensions (Mandel size 3).
+pub type Model2 = Model<2, 3>;
+/// The state of a [`Model3`].
+pub type State3 = State<3>;
+/// The state of a [`Model2`].
+pub type State2 = State<2>;
 pub use state::State;
 pub use tangent::FactorOrder;

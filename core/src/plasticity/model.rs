@@ -24,6 +24,7 @@
 use super::law::Law;
 use super::state::State;
 use super::update::Lanes;
+use crate::granular::continuum::Packing;
 use crate::mandel::{Dim, MandelDim, MandelMatrix, Projections};
 use crate::projection::normal_tangential_parts;
 use crate::tensor2::{Tensor2, Vector};
@@ -56,12 +57,14 @@ pub enum GeometryError {
     },
 }
 
-/// One contact of an assembly (eq. 57): unit normal $\mathbf n^c$, branch
-/// length $\lVert\mathbf l^c\rVert$ ($= 2r$ for equal spheres) and multiplicity
-/// $m_c$ (number of contacts sharing this normal; need not be an integer when
-/// contacts stand for a rule's directions).
+/// A group of $m_c$ contacts of an assembly that share one normal (eq. 57):
+/// unit normal $\mathbf n^c$, branch length $\lVert\mathbf l^c\rVert$ ($= 2r$ for
+/// equal spheres) and multiplicity $m_c$ (need not be an integer when the
+/// group stands for a rule's direction). One direction of the plastic model;
+/// not to be confused with [`crate::granular::Contact`], one contact of a
+/// particle assembly with its branch vector, stiffnesses and force.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Contact<const D: usize> {
+pub struct ContactGroup<const D: usize> {
     /// Unit normal.
     pub normal: [f64; D],
     /// Branch length $\lVert\mathbf l^c\rVert$.
@@ -175,7 +178,11 @@ where
     /// # Errors
     /// [`GeometryError`] for no contacts, a non-unit normal or a non-positive length,
     /// multiplicity or volume.
-    pub fn assembly(contacts: &[Contact<D>], volume: f64, law: Law) -> Result<Self, GeometryError> {
+    pub fn assembly(
+        contacts: &[ContactGroup<D>],
+        volume: f64,
+        law: Law,
+    ) -> Result<Self, GeometryError> {
         let v = positive("volume", 0, volume)?;
         Self::build(
             law,
@@ -187,28 +194,29 @@ where
         )
     }
 
-    /// An assembly of `contacts` equal spheres of radius `radius` in `volume`,
-    /// placed on the points of `rule` with multiplicities $N w_c$ and branch
-    /// length $2r$ (eq. 17 with the rule for the integral).
+    /// The `packing`'s $N$ contacts of equal spheres of radius $r$ in the
+    /// volume $V$, placed on the points of `rule` with multiplicities $N w_c$ and
+    /// branch length $2r$ (eq. 17 with the rule for the integral): the plastic
+    /// counterpart of [`crate::granular::Assembly::on_rule`], and with the
+    /// stiffnesses of [`Packing::from_microplane`] the microplane model of the
+    /// same rule (Table 2).
     ///
     /// # Errors
     /// As [`Model::assembly`].
     pub fn assembly_on_rule(
         rule: &Rule<D>,
-        contacts: f64,
-        radius: f64,
-        volume: f64,
+        packing: &Packing,
         law: Law,
     ) -> Result<Self, GeometryError> {
-        let list: Vec<Contact<D>> = rule
+        let list: Vec<ContactGroup<D>> = rule
             .iter()
-            .map(|(n, w)| Contact {
+            .map(|(n, w)| ContactGroup {
                 normal: *n,
-                length: 2.0 * radius,
-                multiplicity: contacts * w,
+                length: 2.0 * packing.radius,
+                multiplicity: packing.contacts * w,
             })
             .collect();
-        Self::assembly(&list, volume, law)
+        Self::assembly(&list, packing.volume, law)
     }
 
     /// The same model, its updates kept to the baseline instruction set (no
