@@ -44,10 +44,44 @@ impl<const D: usize> State<D> {
         self.gamma.is_empty()
     }
 
-    /// Fractions of directions (by count) that slid and that are open in the last step.
+    /// Whether direction `i` is open: its opening is positive, $g_i > 0$ (the
+    /// one definition of "open"). A direction whose return reached the apex
+    /// exactly, with $g = 0$ (branch [`Branch::Open`], zero traction), is not.
+    ///
+    /// # Panics
+    /// If `i` is not a direction of this state.
+    #[inline]
+    pub fn is_open(&self, i: usize) -> bool {
+        self.opening[i] > 0.0
+    }
+
+    /// Fractions of directions (by count) that slid ([`Branch::Sliding`]) and
+    /// that are open ([`State::is_open`], $g > 0$) after the last step. A
+    /// direction that reached the apex exactly ($g = 0$) counts as neither.
     pub fn fractions(&self) -> (f64, f64) {
         let n = self.len().max(1) as f64;
-        let count = |b| self.branch.iter().filter(|&&x| x == b).count() as f64 / n;
-        (count(Branch::Sliding), count(Branch::Open))
+        let sliding = self
+            .branch
+            .iter()
+            .filter(|&&b| b == Branch::Sliding)
+            .count();
+        let open = (0..self.len()).filter(|&i| self.is_open(i)).count();
+        (sliding as f64 / n, open as f64 / n)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Branch, State};
+
+    /// "Open" is $g > 0$, not the branch: a direction that reached the apex
+    /// exactly ($g = 0$) counts as neither sliding nor open.
+    #[test]
+    fn open_means_a_positive_opening() {
+        let mut s = State::<3>::new(4);
+        s.branch = vec![Branch::Sliding, Branch::Open, Branch::Open, Branch::Elastic];
+        s.opening = vec![0.0, 2e-7, 0.0, 0.0];
+        assert!(!s.is_open(0) && s.is_open(1) && !s.is_open(2) && !s.is_open(3));
+        assert_eq!(s.fractions(), (0.25, 0.25));
     }
 }
