@@ -16,7 +16,7 @@ use mohr_core::granular::continuum::Packing;
 use mohr_core::mandel::{self, MandelMatrix, MandelVector};
 use mohr_core::plasticity::kernel::return_map;
 use mohr_core::plasticity::{
-    Branch, ContactGroup, FactorOrder, Flow, Law, Model, Model2, Model3, State,
+    Branch, ContactGroup, Dispatch, FactorOrder, Flow, Law, Model, Model2, Model3, State,
 };
 use mohr_core::{Isotropic, NormalTangential, Tensor2, Vector};
 use proptest::prelude::*;
@@ -648,11 +648,37 @@ where
 /// softening to zero; both flow rules), on 20 to 23 directions in D = 3 and
 /// 16 to 19 contacts in D = 2, so that after the full groups of four lanes
 /// every remainder (none, 1, 2 = a half group, 3 = a half group and 1) is
-/// taken. On a CPU without AVX2 both are the portable code (the test prints
-/// what the CPU offers); CI also runs this test on the optimized build.
+/// taken. On a CPU with AVX2 the models must be dispatched to it (else the
+/// test would compare the portable code with itself, and fails); on a CPU
+/// without it both are the portable code (the test prints what the CPU
+/// offers). CI also runs this test on the optimized build.
 #[test]
 fn vector_dispatch_changes_no_bit() {
     eprintln!("dispatching to {:?}", pulp::Arch::new());
+    let probe = microplane(Flow::Associated, 0.0, 0.0);
+    assert_eq!(probe.clone().portable().dispatch(), Dispatch::Portable);
+    #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // The x86-64-v3 features pulp requires besides AVX2, for the message.
+        let missing: Vec<&str> = [
+            ("avx", std::arch::is_x86_feature_detected!("avx")),
+            ("fma", std::arch::is_x86_feature_detected!("fma")),
+            ("bmi1", std::arch::is_x86_feature_detected!("bmi1")),
+            ("bmi2", std::arch::is_x86_feature_detected!("bmi2")),
+            ("lzcnt", std::arch::is_x86_feature_detected!("lzcnt")),
+            ("popcnt", std::arch::is_x86_feature_detected!("popcnt")),
+            ("sse4.2", std::arch::is_x86_feature_detected!("sse4.2")),
+        ]
+        .into_iter()
+        .filter_map(|(name, has)| (!has).then_some(name))
+        .collect();
+        assert_eq!(
+            probe.dispatch(),
+            Dispatch::Simd,
+            "the CPU has AVX2 but the model runs the portable update, so this test would \
+             compare the portable code with itself (x86-64-v3 features missing: {missing:?})"
+        );
+    }
     let m = mixed_path();
     let path3: Vec<MandelVector<6>> = (0..24)
         .map(|k| {

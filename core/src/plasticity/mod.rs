@@ -41,3 +41,4 @@ pub type State3 = State<3>;
 pub type State2 = State<2>;
 pub use state::State;
 pub use tangent::FactorOrder;
+pub use update::Dispatch;

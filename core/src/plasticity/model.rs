@@ -219,17 +219,6 @@ where
         Self::assembly(&list, packing.volume, law)
     }
 
-    /// The same model, its updates kept to the baseline instruction set (no
-    /// run-time dispatch to AVX2). The results are the same bit for bit;
-    /// this exists to check that, and to time the portable path.
-    #[must_use]
-    pub fn portable(self) -> Self {
-        Self {
-            arch: pulp::Arch::Scalar,
-            ..self
-        }
-    }
-
     /// The law.
     pub fn law(&self) -> &Law {
         &self.law

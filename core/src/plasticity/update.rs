@@ -50,6 +50,16 @@ fn on_lines(values: impl ExactSizeIterator<Item = f64>) -> Vec<Line> {
     lines
 }
 
+/// The instruction set a [`Model`]'s update is dispatched to ([`Model::dispatch`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Dispatch {
+    /// The baseline instruction set of the target (the same bits as [`Dispatch::Simd`]).
+    Portable,
+    /// A vector level detected at run time by [`pulp`]: on x86-64 the
+    /// x86-64-v3 level (AVX2, FMA, BMI1/2, LZCNT).
+    Simd,
+}
+
 /// Directions updated side by side in [`Model::stress`] and
 /// [`Model::stress_tangent`] (one AVX2 register of `f64`; eight were slower
 /// there, from register pressure).
@@ -76,6 +86,30 @@ impl<const D: usize, const M: usize> Model<D, M>
 where
     Dim<D>: MandelDim<M>,
 {
+    /// The same model, its updates kept to the baseline instruction set (no
+    /// run-time dispatch to AVX2). The results are the same bit for bit;
+    /// this exists to check that, and to time the portable path.
+    #[must_use]
+    pub fn portable(self) -> Self {
+        Self {
+            arch: pulp::Arch::Scalar,
+            ..self
+        }
+    }
+
+    /// The instruction set this model's updates run on: [`Dispatch::Simd`]
+    /// when the CPU offered a vector level at construction (on x86-64 the
+    /// x86-64-v3 level), [`Dispatch::Portable`] otherwise or after
+    /// [`Model::portable`]. Lets a test of the two paths assert that it
+    /// compares two different codes.
+    pub fn dispatch(&self) -> Dispatch {
+        if matches!(self.arch, pulp::Arch::Scalar) {
+            Dispatch::Portable
+        } else {
+            Dispatch::Simd
+        }
+    }
+
     /// The stress (eqs. 57, 67) after a step from the committed state `from`
     /// to the total strain `eps` (Mandel), writing the new state into `to`
     /// (same number of directions; no allocation).
