@@ -6,6 +6,14 @@
 //! $D=3$ ($M=6$) only.
 //!
 //! Component order: $D=2$: $(11, 22, 12)$; $D=3$: $(11, 22, 33, 23, 13, 12)$.
+//!
+//! The one place for the Mandel conventions: the $\sqrt2$ scale
+//! ([`pair_scale`], [`component_scale`]), the component names and the
+//! conversion of single components ([`component_names`], [`to_mandel`],
+//! [`from_mandel`]), whole tensors ([`from_tensor2`], [`to_tensor2`],
+//! [`from_tensor4`], [`to_tensor4`]), the dyads $\mathbf l\otimes\mathbf l$
+//! ([`dyad`]) and $[\mathbf v\otimes\mathbf n]^{sym}$ ([`sym_dyad`]), and the
+//! projections of a direction ([`Projections`]).
 
 use crate::tensor2::{Tensor2, Vector, kronecker as d};
 use crate::tensor4::Tensor4;

@@ -16,6 +16,13 @@
 //!
 //! Tension positive throughout; the paper's compression-positive normal force
 //! enters only through [`compressive`].
+//!
+//! One job per file: [`law`] (the per-direction law), [`kernel`] (the return
+//! map of one direction and its tangent factors), [`model`] (building a
+//! [`Model`] from a rule or contact groups), [`state`], the vectorised update
+//! ([`Model::stress`], [`Model::stress_tangent`], [`Model::dispatch`]),
+//! [`tangent`] (the algorithmic corrections and [`Model::continuum_tangent`]),
+//! [`kuhn_tucker`], and [`batch`] (many material points in parallel).
 
 pub mod batch;
 pub mod kernel;

@@ -16,7 +16,7 @@
 //! elastic tensor (eqs. 16, 47), precomputed once, so only inelastic
 //! directions cost extra.
 //!
-//! The model is built here; its state is [`State`](super::State), its update
+//! The model is built here; its state is [`State`], its update
 //! (stress and algorithmic tangent, vectorised) lives in `update.rs`, the
 //! continuum tangent in [`tangent`](super::tangent), the Kuhn–Tucker check in
 //! [`kuhn_tucker`](super::kuhn_tucker).

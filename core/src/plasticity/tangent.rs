@@ -1,5 +1,5 @@
-//! The tangents of a [`Model`](super::Model) beyond the elastic one: the
-//! per-direction corrections of the algorithmic tangent ([`Model::stress_tangent`](super::Model::stress_tangent))
+//! The tangents of a [`Model`] beyond the elastic one: the
+//! per-direction corrections of the algorithmic tangent ([`Model::stress_tangent`])
 //! and the continuum tangent of eqs. 58 and 68 with its [`FactorOrder`].
 
 use super::kernel::{Branch, LocalTangent, OverH, sliding_factors};
