@@ -1,7 +1,6 @@
 //! The stress (eqs. 57, 67) and algorithmic tangent of a step, the hot loop:
 //! directions taken [`LANES`] at a time from cache-line-aligned storage.
 //!
-//!
 //! **Speed, and the same bits everywhere.** The update takes four
 //! directions side by side (projections, trials and stress sums as short
 //! arrays that the compiler vectorizes), the state being stored as a
