@@ -16,12 +16,36 @@
 //!
 //! Tension positive throughout; the paper's compression-positive normal force
 //! enters only through [`compressive`].
+//!
+//! One job per file: [`law`] (the per-direction law), [`kernel`] (the return
+//! map of one direction and its tangent factors), [`model`] (building a
+//! [`Model`] from a rule or contact groups), [`state`], the vectorised update
+//! ([`Model::stress`], [`Model::stress_tangent`], [`Model::dispatch`]),
+//! [`tangent`] (the algorithmic corrections and [`Model::continuum_tangent`]),
+//! [`kuhn_tucker`], and [`batch`] (many material points in parallel).
 
 pub mod batch;
 pub mod kernel;
+pub mod kuhn_tucker;
 pub mod law;
 pub mod model;
+pub mod state;
+pub mod tangent;
+mod update;
 
 pub use kernel::{Branch, LocalTangent, Response};
+pub use kuhn_tucker::KuhnTucker;
 pub use law::{Flow, Law, LawError, compressive};
-pub use model::{Contact, FactorOrder, GeometryError, KuhnTucker, Model, State};
+pub use model::{ContactGroup, GeometryError, Model};
+
+/// The model in three dimensions (Mandel size 6).
+pub type Model3 = Model<3, 6>;
+/// The model in two dimensions (Mandel size 3).
+pub type Model2 = Model<2, 3>;
+/// The state of a [`Model3`].
+pub type State3 = State<3>;
+/// The state of a [`Model2`].
+pub type State2 = State<2>;
+pub use state::State;
+pub use tangent::FactorOrder;
+pub use update::Dispatch;

@@ -1,0 +1,87 @@
+//! The per-direction internal variables of a [`Model`](super::Model) (eqs. 48, 59).
+
+use super::kernel::Branch;
+use crate::tensor2::Vector;
+
+/// The per-direction internal variables of a model, stored as a structure of
+/// arrays (one contiguous array per variable).
+#[derive(Debug, Clone, PartialEq)]
+pub struct State<const D: usize> {
+    /// Plastic normal parts $e^{pl}_N$ (eqs. 48, 59).
+    pub pl_n: Vec<f64>,
+    /// Plastic tangential parts $\mathbf e^{pl}_T$.
+    pub pl_t: Vec<Vector<D>>,
+    /// Accumulated plastic multipliers $\gamma$.
+    pub gamma: Vec<f64>,
+    /// Increments $\Delta\gamma$ of the last step.
+    pub dgamma: Vec<f64>,
+    /// Openings $g \ge 0$ (zero unless open).
+    pub opening: Vec<f64>,
+    /// Branch of the last step.
+    pub branch: Vec<Branch>,
+}
+
+impl<const D: usize> State<D> {
+    /// The virgin state of `n` directions.
+    pub fn new(n: usize) -> Self {
+        Self {
+            pl_n: vec![0.0; n],
+            pl_t: vec![Vector::<D>::zeros(); n],
+            gamma: vec![0.0; n],
+            dgamma: vec![0.0; n],
+            opening: vec![0.0; n],
+            branch: vec![Branch::Elastic; n],
+        }
+    }
+
+    /// Number of directions.
+    pub fn len(&self) -> usize {
+        self.gamma.len()
+    }
+
+    /// Whether there are no directions.
+    pub fn is_empty(&self) -> bool {
+        self.gamma.is_empty()
+    }
+
+    /// Whether direction `i` is open: its opening is positive, $g_i > 0$ (the
+    /// one definition of "open"). A direction whose return reached the apex
+    /// exactly, with $g = 0$ (branch [`Branch::Open`], zero traction), is not.
+    ///
+    /// # Panics
+    /// If `i` is not a direction of this state.
+    #[inline]
+    pub fn is_open(&self, i: usize) -> bool {
+        self.opening[i] > 0.0
+    }
+
+    /// Fractions of directions (by count) that slid ([`Branch::Sliding`]) and
+    /// that are open ([`State::is_open`], $g > 0$) after the last step. A
+    /// direction that reached the apex exactly ($g = 0$) counts as neither.
+    pub fn fractions(&self) -> (f64, f64) {
+        let n = self.len().max(1) as f64;
+        let sliding = self
+            .branch
+            .iter()
+            .filter(|&&b| b == Branch::Sliding)
+            .count();
+        let open = (0..self.len()).filter(|&i| self.is_open(i)).count();
+        (sliding as f64 / n, open as f64 / n)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Branch, State};
+
+    /// "Open" is $g > 0$, not the branch: a direction that reached the apex
+    /// exactly ($g = 0$) counts as neither sliding nor open.
+    #[test]
+    fn open_means_a_positive_opening() {
+        let mut s = State::<3>::new(4);
+        s.branch = vec![Branch::Sliding, Branch::Open, Branch::Open, Branch::Elastic];
+        s.opening = vec![0.0, 2e-7, 0.0, 0.0];
+        assert!(!s.is_open(0) && s.is_open(1) && !s.is_open(2) && !s.is_open(3));
+        assert_eq!(s.fractions(), (0.25, 0.25));
+    }
+}
