@@ -1,6 +1,7 @@
-//! The material-point driver: mixed control, Newton with the consistent
-//! tangent (quadratic convergence on a plastic step), step cutting and typed
-//! errors, load paths as data.
+//! The material-point driver: mixed control, step cutting and typed
+//! errors, load paths as data. Newton's quadratic convergence on plastic
+//! steps is measured by `mohr_verify::evidence::newton` and asserted in
+//! `verify/tests/evidence.rs` (and printed by the report).
 
 use mohr_core::driver::{DriveError, LoadPath, Options, PathError, drive, drive_into, standard};
 use mohr_core::driver::{History, from_mandel};
@@ -61,57 +62,6 @@ fn plane_strain_compression_meets_every_prescribed_component() {
     assert!(last.sliding > 0.0, "no direction slides");
     assert!(h.gamma.iter().any(|&g| g > 0.0));
     assert_eq!(h.gamma.len(), m.len());
-}
-
-/// Newton with the consistent tangent converges quadratically on a plastic
-/// step: with the tolerance at 1e-14 the iteration runs into its asymptotic
-/// range, where the order estimated from the last three residuals above
-/// rounding ($r_k \ge 10^{-14}$; below, the residual is at the floor
-/// $\sim 10^{-17}$ and says nothing about the order),
-/// $p = \ln(r_k/r_{k-1})/\ln(r_{k-1}/r_{k-2})$, is about 2 (at least 1.8 asserted).
-#[test]
-fn newton_converges_quadratically_on_plastic_steps() {
-    let options = Options {
-        tolerance: 1e-14,
-        ..Options::default()
-    };
-    for flow in [Flow::Associated, Flow::NonAssociated] {
-        let m = model(flow, 0.0);
-        let path = standard::plane_strain_uniaxial_compression(-2e-3, 10, 0);
-        let h = drive(&m, &path, &options).unwrap();
-        let mut orders = Vec::new();
-        for r in h.records.iter().filter(|r| r.sliding > 0.0) {
-            assert!(
-                r.iterations <= 8,
-                "{flow:?} step {}: {:?}",
-                r.step,
-                r.residuals
-            );
-            let n = r.residuals.iter().filter(|&&x| x >= 1e-14).count();
-            if n >= 3 {
-                let (a, b, c) = (r.residuals[n - 3], r.residuals[n - 2], r.residuals[n - 1]);
-                let p = (c / b).ln() / (b / a).ln();
-                assert!(
-                    p >= 1.8,
-                    "{flow:?} step {}: order {p}, residuals {:?}",
-                    r.step,
-                    r.residuals
-                );
-                orders.push(p);
-            }
-        }
-        assert!(
-            !orders.is_empty(),
-            "{flow:?}: no plastic step took 3 or more iterations"
-        );
-        let r = h.records.iter().find(|r| r.sliding > 0.0).unwrap();
-        println!(
-            "{flow:?}: plastic steps {}, orders {orders:.2?}; step {} residuals {:?}",
-            h.records.iter().filter(|r| r.sliding > 0.0).count(),
-            r.step,
-            r.residuals
-        );
-    }
 }
 
 #[test]

@@ -1,23 +1,20 @@
-//! The elasto-plastic kernel and models of the paper's §4 (eqs. 48–68),
-//! tested as the issue's §2 asks: finite-difference tangents, symmetry,
-//! Kuhn–Tucker after every step, unloading, Table 2 as a fact, objectivity,
-//! and the tension/apex policy.
+//! The elasto-plastic kernel and models of the paper's §4 (eqs. 48–68):
+//! unloading, Table 2 as a fact, objectivity, the tension/apex policy, the
+//! batch and the vector dispatch. The finite-difference tangents, their
+//! symmetry, the zero-step limit of eqs. 58/68 and Kuhn–Tucker after every
+//! step are measured by `mohr_verify::evidence` and asserted in
+//! `verify/tests/evidence.rs` (and printed by the report).
 //!
-//! Tolerances. FD: central differences with step $h = 10^{-6}\lVert\boldsymbol\varepsilon_{n+1}\rVert$
-//! (taken from the state, not tuned): truncation error $\sim(h/e)^2$ with $e$ the
-//! smallest trial shear strain ($\gtrsim 10^{-2}\lVert\boldsymbol\varepsilon\rVert$ here), i.e.
-//! $\lesssim 10^{-8}$; rounding $\sim u\,\lVert\boldsymbol\sigma\rVert/(h\lVert\mathsf C\rVert)\approx 10^{-10}$;
-//! the 1e-6 relative leaves two orders of margin. Identities that
-//! hold in exact arithmetic (symmetry, Table 2, objectivity, Kuhn–Tucker)
-//! are checked to 1e-12 relative: a few hundred roundings of O(1) data.
+//! Tolerances. Identities that hold in exact arithmetic (Table 2,
+//! objectivity) are checked to 1e-12 relative: a few hundred roundings of
+//! O(1) data.
 
 use mohr_core::check::rel_err_slice;
 use mohr_core::granular::continuum::Packing;
 use mohr_core::mandel::{self, MandelMatrix, MandelVector};
 use mohr_core::plasticity::kernel::return_map;
-use mohr_core::plasticity::{Branch, Contact, FactorOrder, Flow, Law, Model, State};
+use mohr_core::plasticity::{Branch, Contact, Flow, Law, Model, State};
 use mohr_core::{Isotropic, NormalTangential, Tensor2, Vector};
-use proptest::prelude::*;
 
 const E: f64 = 30000.0;
 
@@ -45,13 +42,8 @@ fn microplane(flow: Flow, y: f64, h: f64) -> Model<3, 6> {
     Model::microplane(points3("bazant-oh:21"), law(flow, y, h)).unwrap()
 }
 
-/// Contacts of a 2-D assembly on 16 equally spaced directions with unequal
+/// Contacts of a 2-D assembly on `n` equally spaced directions with unequal
 /// branch lengths and multiplicities.
-fn assembly2(flow: Flow) -> Model<2, 3> {
-    assembly2n(flow, 16)
-}
-
-/// As [`assembly2`] on `n` directions.
 fn assembly2n(flow: Flow, n: usize) -> Model<2, 3> {
     let contacts: Vec<Contact<2>> = (0..n)
         .map(|i| {
@@ -86,43 +78,6 @@ where
     (from, to)
 }
 
-/// Relative error of the algorithmic tangent against central differences at
-/// the step `from` → `eps`, with $h = 10^{-6}\lVert\boldsymbol\varepsilon\rVert$: the largest
-/// componentwise difference over the largest component of the tangent, the
-/// latter floored at $10^{-3}\max|\mathcal C^{el}|$. The floor matters only when
-/// (nearly) every direction is open: the tangent is then $\mathcal C^{el}$ minus
-/// the elastic contributions, zero up to $\sim u\max|\mathcal C^{el}|$ of rounding,
-/// against which a relative error means nothing.
-fn fd_error<const D: usize, const M: usize>(
-    model: &Model<D, M>,
-    from: &State<D>,
-    eps: &MandelVector<M>,
-) -> f64
-where
-    mohr_core::Dim<D>: mohr_core::MandelDim<M>,
-{
-    let mut to = model.initial_state();
-    let mut c = MandelMatrix::<M>::zeros();
-    model.stress_tangent(from, eps, &mut to, &mut c);
-    let h = 1e-6 * eps.norm();
-    let mut fd = MandelMatrix::<M>::zeros();
-    for j in 0..M {
-        let mut ep = *eps;
-        let mut em = *eps;
-        ep[j] += h;
-        em[j] -= h;
-        let sp = model.stress(from, &ep, &mut to);
-        let sm = model.stress(from, &em, &mut to);
-        fd.set_column(j, &((sp - sm) / (2.0 * h)));
-    }
-    let scale = c.amax().max(1e-3 * model.elastic_tangent().amax());
-    (fd - c).amax() / scale
-}
-
-fn asymmetry<const M: usize>(c: &MandelMatrix<M>) -> f64 {
-    rel_err_slice(c.as_slice(), c.transpose().as_slice())
-}
-
 /// A strain path: pressure `p` and deviator `dev` at the first step, then
 /// three increments `inc`, strains of order 1e-3.
 fn path<const M: usize>(p: f64, dev: [f64; M], inc: [f64; M], dim: usize) -> Vec<MandelVector<M>> {
@@ -151,192 +106,6 @@ fn branches<const D: usize>(s: &State<D>) -> [usize; 3] {
         count(Branch::Sliding),
         count(Branch::Open),
     ]
-}
-
-#[test]
-fn mixed_state_tangent_matches_finite_differences() {
-    for flow in [Flow::Associated, Flow::NonAssociated] {
-        for (y, h) in [(0.0, 0.0), (5.0, 2000.0), (5.0, -1500.0)] {
-            let m = microplane(flow, y, h);
-            let p = mixed_path();
-            let (from, to) = run(&m, &p);
-            let [el, sl, op] = branches(&to);
-            assert!(
-                el > 0 && sl > 0 && op > 0,
-                "{flow:?} Y={y}: branches {el} {sl} {op}"
-            );
-            let err = fd_error(&m, &from, &p[3]);
-            println!("{flow:?} Y={y} H={h}: branches {el}/{sl}/{op}, FD error {err:.1e}");
-            assert!(err < 1e-6, "{flow:?} Y={y} H={h}: FD error {err:e}");
-        }
-    }
-}
-
-proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
-
-    #[test]
-    fn microplane_tangent_matches_fd(
-        p in -0.5f64..1.5,
-        dev in prop::array::uniform6(-1.0f64..1.0),
-        inc in prop::array::uniform6(-1.0f64..1.0),
-        assoc in any::<bool>(),
-        y in prop::sample::select(vec![0.0, 3.0]),
-        h in prop::sample::select(vec![0.0, 3000.0, -2000.0]),
-    ) {
-        let flow = if assoc { Flow::Associated } else { Flow::NonAssociated };
-        let m = microplane(flow, y, h);
-        let pth = path(p, dev, inc, 3);
-        let (from, _) = run(&m, &pth);
-        let err = fd_error(&m, &from, &pth[3]);
-        prop_assert!(err < 1e-6, "FD error {:e}", err);
-    }
-
-    #[test]
-    fn assembly_2d_tangent_matches_fd(
-        p in -0.5f64..1.5,
-        dev in prop::array::uniform3(-1.0f64..1.0),
-        inc in prop::array::uniform3(-1.0f64..1.0),
-        assoc in any::<bool>(),
-    ) {
-        let flow = if assoc { Flow::Associated } else { Flow::NonAssociated };
-        let m = assembly2(flow);
-        let pth = path(p, dev, inc, 2);
-        let (from, _) = run(&m, &pth);
-        let err = fd_error(&m, &from, &pth[3]);
-        prop_assert!(err < 1e-6, "FD error {:e}", err);
-    }
-
-    /// Kuhn–Tucker (eqs. 53, 64) after every step of a random path:
-    /// Φ ≤ 0, Δγ ≥ 0, Φ·Δγ = 0, to 1e-12 of the traction scale k_N‖ε‖.
-    #[test]
-    fn kuhn_tucker_after_every_step(
-        p in -0.5f64..1.5,
-        dev in prop::array::uniform6(-1.0f64..1.0),
-        inc in prop::array::uniform6(-1.0f64..1.0),
-        assoc in any::<bool>(),
-        h in prop::sample::select(vec![0.0, 3000.0, -2000.0]),
-    ) {
-        let flow = if assoc { Flow::Associated } else { Flow::NonAssociated };
-        let m = microplane(flow, 2.0, h);
-        let mut from = m.initial_state();
-        let mut to = m.initial_state();
-        for eps in path(p, dev, inc, 3) {
-            m.stress(&from, &eps, &mut to);
-            let kt = m.kuhn_tucker(&to, &eps);
-            let scale = m.law().k_n() * eps.norm();
-            prop_assert!(kt.max_phi <= 1e-12 * scale, "Φ = {}", kt.max_phi);
-            prop_assert!(kt.min_dgamma >= 0.0);
-            prop_assert!(kt.max_active_phi <= 1e-12 * scale, "|Φ| = {} with Δγ > 0", kt.max_active_phi);
-            std::mem::swap(&mut from, &mut to);
-        }
-    }
-}
-
-#[test]
-fn associated_tangent_is_symmetric_non_associated_is_not() {
-    let p = mixed_path();
-    for flow in [Flow::Associated, Flow::NonAssociated] {
-        let m = microplane(flow, 0.0, 0.0);
-        let (from, _) = run(&m, &p);
-        let mut to = m.initial_state();
-        let mut c = MandelMatrix::<6>::zeros();
-        m.stress_tangent(&from, &p[3], &mut to, &mut c);
-        let a = asymmetry(&c);
-        let cont = asymmetry(&m.continuum_tangent(&to, &p[3], FactorOrder::Derived));
-        println!("{flow:?}: asymmetry algorithmic {a:.1e}, continuum {cont:.1e}");
-        match flow {
-            Flow::Associated => {
-                assert!(a <= 1e-12, "associated algorithmic asymmetry {a:e}");
-                assert!(cont <= 1e-12, "associated continuum asymmetry {cont:e}");
-            }
-            Flow::NonAssociated => {
-                assert!(branches(&to)[1] > 0);
-                assert!(a > 1e-2, "non-associated algorithmic asymmetry only {a:e}");
-                assert!(
-                    cont > 1e-2,
-                    "non-associated continuum asymmetry only {cont:e}"
-                );
-            }
-        }
-    }
-    // D = 2 assembly too.
-    let pth = path(0.5, [-1.0, 0.5, 0.7], [-0.5, 0.2, 0.4], 2);
-    for flow in [Flow::Associated, Flow::NonAssociated] {
-        let m = assembly2(flow);
-        let (from, _) = run(&m, &pth);
-        let mut to = m.initial_state();
-        let mut c = MandelMatrix::<3>::zeros();
-        m.stress_tangent(&from, &pth[3], &mut to, &mut c);
-        assert!(branches(&to)[1] > 0);
-        let a = asymmetry(&c);
-        match flow {
-            Flow::Associated => assert!(a <= 1e-12, "{a:e}"),
-            Flow::NonAssociated => assert!(a > 1e-2, "{a:e}"),
-        }
-    }
-}
-
-/// The continuum tangent (eqs. 58, 68) is the limit of the algorithmic one
-/// as the step shrinks to zero (Richardson: $2\mathsf A(t/2) - \mathsf A(t) = \mathcal C_{tan} + O(t^2)$)
-/// in the derived factor order; the printed order misses it unless flow is associated.
-#[test]
-fn continuum_tangent_is_the_rate_limit_in_the_derived_order() {
-    // Hardening and softening enter h (eqs. 55, 66) through the slope of Y.
-    // With H ≠ 0 the path is compression with shear, which slides but opens
-    // nothing: an open plane's apex moves with H, which no rate form of the
-    // continuum tangent carries (see `Model::continuum_tangent`).
-    let compressed = path(
-        3.0,
-        [-1.0, 0.2, 0.1, 2.4, 0.0, 1.3],
-        [-0.3, 0.1, 0.0, 1.0, 0.1, 0.5],
-        3,
-    );
-    for (flow, h) in [Flow::Associated, Flow::NonAssociated]
-        .into_iter()
-        .flat_map(|f| [(f, 0.0), (f, 2000.0), (f, -1500.0)])
-    {
-        let p = if h == 0.0 {
-            mixed_path()
-        } else {
-            compressed.clone()
-        };
-        let m = microplane(flow, 1.0, h);
-        let (_, at) = run(&m, &p);
-        assert!(
-            h == 0.0 || branches(&at)[2] == 0,
-            "no open plane with H ≠ 0"
-        );
-        let dir = p[3] - p[2];
-        let tangent = |t: f64| {
-            let mut to = m.initial_state();
-            let mut c = MandelMatrix::<6>::zeros();
-            m.stress_tangent(&at, &(p[3] + dir * t), &mut to, &mut c);
-            (c, to)
-        };
-        let (a1, s1) = tangent(1e-4);
-        let (a2, s2) = tangent(0.5e-4);
-        assert_eq!(s1.branch, at.branch, "the branch set must not change");
-        assert_eq!(s2.branch, at.branch);
-        assert!(branches(&at)[1] > 0);
-        let limit = a2 * 2.0 - a1;
-        let derived = m.continuum_tangent(&at, &p[3], FactorOrder::Derived);
-        let printed = m.continuum_tangent(&at, &p[3], FactorOrder::AsPrinted);
-        let e_derived = rel_err_slice(derived.as_slice(), limit.as_slice());
-        let e_printed = rel_err_slice(printed.as_slice(), limit.as_slice());
-        assert!(
-            e_derived < 1e-6,
-            "{flow:?} H={h}: derived order off by {e_derived:e}, branches {:?}",
-            branches(&at)
-        );
-        assert!(rel_err_slice(printed.as_slice(), derived.transpose().as_slice()) < 1e-14);
-        match flow {
-            Flow::Associated => assert!(e_printed < 1e-6),
-            Flow::NonAssociated => {
-                assert!(e_printed > 1e-2, "printed order off by only {e_printed:e}")
-            }
-        }
-    }
 }
 
 #[test]

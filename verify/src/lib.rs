@@ -18,6 +18,7 @@
 //! | Table 1 as Markdown | [`table1_markdown::table1_markdown`] |
 //! | Fig. 4: $C_N/E$, $C_T/E$ over $\nu$ | [`fig4::fig4_rows`], [`fig4::fig4_csv`] |
 //! | V–D–T split (Bažant–Gambarova; Carol–Jirásek–Bažant 2001) | [`vdt::vdt_relations`], [`vdt::vdt_from_lame`] |
+//! | eqs. 53–68, Table 2: tangents, Kuhn–Tucker, Newton order as measurements with their tolerances | [`evidence`] |
 //!
 //! The coefficients are derived, never typed in: each entry of a tensor product
 //! is expanded into a polynomial in $\mathbf n$, averaged with the exact
@@ -49,6 +50,7 @@ pub mod coefficients;
 pub mod decimal;
 pub mod engineering;
 mod error;
+pub mod evidence;
 pub mod fabric;
 pub mod fig4;
 pub mod moments;
@@ -68,6 +70,7 @@ pub use coefficients::{
     fabric_coefficients_any_dim, project_isotropic,
 };
 pub use error::FabricError;
+pub use evidence::{Bound, EvidenceError, Measurement};
 pub use fabric::{fabric_tensor, mean_nn, mean_tt};
 pub use fig4::{Fig4Row, fig4_csv, fig4_rows};
 pub use moments::sphere_moment;
