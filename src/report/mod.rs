@@ -14,6 +14,7 @@ mod example43;
 mod fabric;
 pub mod plot;
 pub(crate) mod quadrature;
+mod verification;
 
 /// Why the report could not be built or written.
 #[derive(Debug, Error)]
@@ -135,5 +136,6 @@ pub fn build() -> Result<Report, ReportError> {
     quadrature::add(&mut report)?;
     elastic::add(&mut report)?;
     example43::add(&mut report)?;
+    verification::add(&mut report)?;
     Ok(report)
 }

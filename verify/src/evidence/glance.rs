@@ -71,7 +71,10 @@ pub fn fd_cases() -> Result<Vec<Labelled<FdCase>>, EvidenceError> {
         let p = path2();
         let (from, to) = run(&m, &p);
         out.push(Labelled {
-            case: format!("2-D assembly of 16 contacts, {}", flow_name(flow)),
+            case: format!(
+                "2-D assembly of 16 contacts (k_N = 2e5, k_T = 6e4), {}",
+                flow_name(flow)
+            ),
             value: FdCase {
                 error: fd_tangent_error(&m, &from, &p[3]),
                 branches: branches(&to),
@@ -102,7 +105,10 @@ pub fn symmetry_cases() -> Result<Vec<Labelled<Symmetry>>, EvidenceError> {
         let p = path2();
         let (from, _) = run(&m, &p);
         out.push(Labelled {
-            case: format!("2-D assembly of 16 contacts, {}", flow_name(flow)),
+            case: format!(
+                "2-D assembly of 16 contacts (k_N = 2e5, k_T = 6e4), {}",
+                flow_name(flow)
+            ),
             value: tangent_symmetry(&m, &from, &p[3])?,
         });
     }
@@ -190,7 +196,10 @@ pub fn table2_cases() -> Result<Vec<Labelled<Table2Agreement>>, EvidenceError> {
         .map(|flow| {
             let (micro, asm) = table2_models::<3, 6>(dirs, &c, FRICTION, flow, &packing)?;
             Ok(Labelled {
-                case: format!("{TABLE2_RULE}, {}, 8 steps", flow_name(flow)),
+                case: format!(
+                    "{TABLE2_RULE}, ν = 0.15, N = 5000, r = 0.37, V = 12.5, {}, 8 steps",
+                    flow_name(flow)
+                ),
                 value: table2_agreement(&micro, &asm, 2.0 * packing.radius, &steps),
             })
         })
@@ -218,7 +227,7 @@ pub fn kuhn_tucker_cases() -> Result<Vec<Labelled<KuhnTuckerResiduals>>, Evidenc
         if let Some(value) = worst {
             out.push(Labelled {
                 case: format!(
-                    "{RULE} microplanes, {}, Y = 2, H ∈ {{0, 3000, −2000}}",
+                    "{RULE} microplanes, {}, Y = 2, H ∈ {{0, 3000, -2000}}",
                     flow_name(flow)
                 ),
                 value,

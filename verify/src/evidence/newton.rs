@@ -14,7 +14,7 @@ pub const RESIDUAL_FLOOR: f64 = 1e-14;
 /// Basis of the order threshold.
 pub const ORDER_BASIS: &str = "quadratic convergence (order 2) with the exact tangent once the branch set has settled; an estimate from three residuals still carries the pre-asymptotic constant, and 1.8 tells 2 from 1 with margin";
 /// Basis of the iteration bound.
-pub const ITERATIONS_BASIS: &str = "from an elastic predictor (residual ≲ 1) to 1e-14 takes ~log₂(14) ≈ 4 quadratic iterations, plus a few while the branch set settles";
+pub const ITERATIONS_BASIS: &str = "quadratic convergence doubles the correct digits each iteration, so from ~1e-2 to 1e-14 takes ⌈log₂ 7⌉ = 3 iterations; the rest of the 8 allowed go to the pre-asymptotic ones while the set of sliding directions settles (4 to 5 on these paths)";
 
 /// The order estimated from the last three residuals at or above `floor`,
 /// $p = \ln(r_k/r_{k-1})/\ln(r_{k-1}/r_{k-2})$; `None` with fewer than three.
