@@ -59,10 +59,11 @@ fn algorithmic_tangent_matches_finite_differences() {
             c.case, c.value.error.value
         );
         assert!(c.value.error.holds(), "{}: {:?}", c.case, c.value.error);
-        assert!(sl > 0, "{}: nothing slides", c.case);
-        if c.case.contains("microplanes") {
-            assert!(el > 0 && op > 0, "{}: branches {el} {sl} {op}", c.case);
-        }
+        assert!(
+            el > 0 && sl > 0 && op > 0,
+            "{}: branches {el} {sl} {op}",
+            c.case
+        );
     }
 }
 
@@ -92,10 +93,9 @@ fn associated_tangents_are_symmetric_non_associated_are_not() {
         assert!(s.continuum.holds(), "{}: {:?}", c.case, s.continuum);
         // The bound is that of the flow rule: a symmetric tangent would fail
         // the non-associated check and the other way round.
-        let expected = if c.case.contains("non-associated") {
-            (Bound::Above, 1e-2)
-        } else {
-            (Bound::AtMost, 1e-12)
+        let expected = match c.flow {
+            Flow::NonAssociated => (Bound::Above, 1e-2),
+            Flow::Associated => (Bound::AtMost, 1e-12),
         };
         assert_eq!((s.algorithmic.bound, s.algorithmic.tolerance), expected);
         assert_eq!((s.continuum.bound, s.continuum.tolerance), expected);
@@ -115,14 +115,12 @@ fn zero_step_limit_is_the_continuum_tangent_in_the_derived_order() {
             "{}: derived {:.1e}, printed {:.1e}, branches {:?}",
             c.case, z.derived.value, z.printed.value, z.branches
         );
+        // An open plane with H ≠ 0 would have been refused (see the next test).
         assert!(z.branches[1] > 0);
-        if !c.case.contains("H = 0,") {
-            assert_eq!(z.branches[2], 0, "{}: an open plane with H ≠ 0", c.case);
-        }
         assert!(z.derived.holds(), "{}: {:?}", c.case, z.derived);
         assert!(z.printed.holds(), "{}: {:?}", c.case, z.printed);
         assert!(z.transpose.holds(), "{}: {:?}", c.case, z.transpose);
-        if c.case.contains("non-associated") {
+        if c.flow == Flow::NonAssociated {
             // The printed order measured as the derived one must be: it fails.
             let as_derived = Measurement {
                 value: z.printed.value,

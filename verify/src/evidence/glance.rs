@@ -21,6 +21,8 @@ use mohr_core::plasticity::Flow;
 pub struct Labelled<T> {
     /// The model and path, in words.
     pub case: String,
+    /// The flow rule of the case's model.
+    pub flow: Flow,
     /// The result.
     pub value: T,
 }
@@ -58,6 +60,7 @@ pub fn fd_cases() -> Result<Vec<Labelled<FdCase>>, EvidenceError> {
             let p = mixed_path();
             let (from, to) = run(&m, &p);
             out.push(Labelled {
+                flow,
                 case: format!("{RULE} microplanes, {}, Y = {y}, H = {h}", flow_name(flow)),
                 value: FdCase {
                     error: fd_tangent_error(&m, &from, &p[3]),
@@ -71,6 +74,7 @@ pub fn fd_cases() -> Result<Vec<Labelled<FdCase>>, EvidenceError> {
         let p = path2();
         let (from, to) = run(&m, &p);
         out.push(Labelled {
+            flow,
             case: format!(
                 "2-D assembly of 16 contacts (k_N = 2e5, k_T = 6e4), {}",
                 flow_name(flow)
@@ -96,6 +100,7 @@ pub fn symmetry_cases() -> Result<Vec<Labelled<Symmetry>>, EvidenceError> {
         let p = mixed_path();
         let (from, _) = run(&m, &p);
         out.push(Labelled {
+            flow,
             case: format!("{RULE} microplanes, {}, Y = 0", flow_name(flow)),
             value: tangent_symmetry(&m, &from, &p[3])?,
         });
@@ -105,6 +110,7 @@ pub fn symmetry_cases() -> Result<Vec<Labelled<Symmetry>>, EvidenceError> {
         let p = path2();
         let (from, _) = run(&m, &p);
         out.push(Labelled {
+            flow,
             case: format!(
                 "2-D assembly of 16 contacts (k_N = 2e5, k_T = 6e4), {}",
                 flow_name(flow)
@@ -135,6 +141,7 @@ pub fn zero_step_cases() -> Result<Vec<Labelled<ZeroStepLimit>>, EvidenceError> 
             let (_, at) = run(&m, &p);
             let which = if h == 0.0 { "mixed" } else { "compressed" };
             out.push(Labelled {
+                flow,
                 case: format!(
                     "{RULE} microplanes, {}, Y = 1, H = {h}, {which} path",
                     flow_name(flow)
@@ -157,6 +164,7 @@ pub fn newton_cases() -> Result<Vec<Labelled<Vec<PlasticStep>>>, EvidenceError> 
         .into_iter()
         .map(|flow| {
             Ok(Labelled {
+                flow,
                 case: format!(
                     "{DRIVER_RULE} microplanes, {}, Y = 0, plane-strain compression",
                     flow_name(flow)
@@ -196,6 +204,7 @@ pub fn table2_cases() -> Result<Vec<Labelled<Table2Agreement>>, EvidenceError> {
         .map(|flow| {
             let (micro, asm) = table2_models::<3, 6>(dirs, &c, FRICTION, flow, &packing)?;
             Ok(Labelled {
+                flow,
                 case: format!(
                     "{TABLE2_RULE}, ν = 0.15, N = 5000, r = 0.37, V = 12.5, {}, 8 steps",
                     flow_name(flow)
@@ -226,6 +235,7 @@ pub fn kuhn_tucker_cases() -> Result<Vec<Labelled<KuhnTuckerResiduals>>, Evidenc
         }
         if let Some(value) = worst {
             out.push(Labelled {
+                flow,
                 case: format!(
                     "{RULE} microplanes, {}, Y = 2, H ∈ {{0, 3000, -2000}}",
                     flow_name(flow)

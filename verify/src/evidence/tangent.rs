@@ -15,12 +15,11 @@ pub const FD_BASIS: &str = "central differences with h = 1e-6‖ε‖: truncatio
 pub const EXACT_BASIS: &str =
     "an identity in exact arithmetic: a few hundred roundings of O(1) data, ≲ 1e-13";
 /// Basis of the threshold an asymmetry or a wrong factor order must exceed.
-pub const VISIBLE_BASIS: &str = "non-associated flow (μ_N = 0 ≠ tanφ) changes O(1) entries of the sliding correction: far above any rounding";
+pub const VISIBLE_BASIS: &str = "μ_N = 0 ≠ tanφ makes the two factors of the sliding correction differ by O(1), so the difference is a sizeable fraction of the correction (4e-2 to 1e-1 of the tangent on these paths): a threshold of 1e-2 sits far above rounding and below the effect";
 /// Basis of the tolerance of the zero-step limit.
-pub const LIMIT_BASIS: &str = "Richardson 2A(t/2) − A(t) at t = 1e-4 of the last increment: O(t²) ≈ 1e-8 of the tangent, rounding ~u/t ≈ 1e-12";
+pub const LIMIT_BASIS: &str = "Richardson 2A(t/2) − A(t) at t = 1e-4 of the last increment cancels the O(t) term, leaving O(t²) ≈ 1e-8 of the tangent; two orders of margin";
 /// Basis of the check that the printed order is the transpose of the derived one.
-pub const TRANSPOSE_BASIS: &str =
-    "the same products summed in the same order, transposed: equal up to a rounding";
+pub const TRANSPOSE_BASIS: &str = "the printed order swaps the two factors of each rank-one term: the transpose up to a few roundings";
 
 /// Relative error of the algorithmic tangent `tangent` at the step `from` →
 /// `eps` against central differences of the stress with
