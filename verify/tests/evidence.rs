@@ -100,6 +100,37 @@ fn associated_tangents_are_symmetric_non_associated_are_not() {
         assert_eq!((s.algorithmic.bound, s.algorithmic.tolerance), expected);
         assert_eq!((s.continuum.bound, s.continuum.tolerance), expected);
     }
+    // Planted fault: each model's tangent judged by the other flow rule's
+    // bound fails (a symmetric non-associated tangent, or an asymmetric
+    // associated one, would be caught).
+    for pair in cases.chunks(2) {
+        let [assoc, non] = pair else {
+            panic!("cases come in pairs")
+        };
+        assert_eq!(
+            (assoc.flow, non.flow),
+            (Flow::Associated, Flow::NonAssociated)
+        );
+        for (a, n) in [
+            (&assoc.value.algorithmic, &non.value.algorithmic),
+            (&assoc.value.continuum, &non.value.continuum),
+        ] {
+            assert!(
+                !Measurement {
+                    value: a.value,
+                    ..*n
+                }
+                .holds()
+            );
+            assert!(
+                !Measurement {
+                    value: n.value,
+                    ..*a
+                }
+                .holds()
+            );
+        }
+    }
 }
 
 /// The continuum tangent of eqs. 58/68 in the derived order is the zero-step
