@@ -11,14 +11,12 @@
 //! dispatched to AVX2 when the CPU has it; the results are the same bits.
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use mohr_core::plasticity::{Flow, Law, Model, State};
-use mohr_core::{Isotropic, MandelMatrix, MandelVector, NormalTangential};
+use mohr_core::plasticity::{Model, State};
+use mohr_core::{MandelMatrix, MandelVector, Material};
 use std::hint::black_box;
 
 fn model(name: &str) -> Model<3, 6> {
-    let c = NormalTangential::from_isotropic(&Isotropic::from_young_poisson(30000.0, 0.2).unwrap())
-        .unwrap();
-    let law = Law::new(c.c_n, c.c_t, 30.0, 0.0, Flow::NonAssociated).unwrap();
+    let law = Material::new(30000.0, 0.2, 30.0).law().unwrap();
     let rule = mohr_quadrature::sphere(name).unwrap();
     Model::microplane_on_rule(rule.directions().unwrap(), law).unwrap()
 }

@@ -28,6 +28,7 @@ pub mod fabric;
 pub mod granular;
 pub mod isotropic;
 pub mod mandel;
+pub mod material;
 pub mod microplane;
 pub mod moduli;
 pub mod plasticity;
@@ -38,6 +39,7 @@ pub mod tensor4;
 
 pub use isotropic::{Isotropic, IsotropicFit, ModuliError};
 pub use mandel::{Dim, MandelDim, MandelMatrix, MandelVector};
+pub use material::{Material, MaterialError};
 pub use moduli::{NormalTangential, SplitError};
 pub use tensor2::{Tensor2, Vector};
 pub use tensor3::Tensor3;

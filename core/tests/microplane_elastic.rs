@@ -13,7 +13,7 @@ use mohr_core::microplane::elastic::{
     VdtForm, analytic, analytic_vdt, homogenize, homogenize_directional, homogenize_vdt, stress,
 };
 use mohr_core::moduli::VolumetricDeviatoricTangential as Vdt;
-use mohr_core::{Isotropic, ModuliError, NormalTangential, SplitError};
+use mohr_core::{Isotropic, Material, MaterialError, ModuliError, NormalTangential, SplitError};
 use mohr_quadrature::Rule;
 
 const TOL: f64 = 1e-13;
@@ -105,7 +105,9 @@ fn eqs41_to_44_relations() {
         assert!(rel_err(c.c_t, c_t, 1.0) < 1e-14, "ν = {nu}");
         assert!(rel_err(c.young(), e, 1.0) < 1e-14 && rel_err(c.poisson(), nu, 1.0) < 1e-14);
         let iso = Isotropic::from_young_poisson(e, nu).expect("valid");
-        let c2 = NormalTangential::from_isotropic_in::<2>(&iso).expect("in range");
+        let c2 = Material::new(e, nu, 30.0)
+            .moduli_in::<2>()
+            .expect("in range");
         let back = c2.to_isotropic_in::<2>();
         assert!(rel_err(back.lambda, iso.lambda, iso.mu) < 1e-14);
         assert!(rel_err(back.mu, iso.mu, 1.0) < 1e-14);
@@ -116,10 +118,23 @@ fn eqs41_to_44_relations() {
 fn out_of_range_poisson_ratio_points_to_the_vdt_split() {
     let err = NormalTangential::from_young_poisson(1.0, 0.3).expect_err("ν > 1/4");
     let msg = err.to_string();
-    assert!(matches!(err, SplitError::PoissonOutsideNt { .. }));
+    // ν as recomputed from (λ, μ): 0.3 to rounding.
     assert!(
-        msg.contains("ν = 0.3") && msg.contains("-1 ≤ ν ≤ 1/4") && msg.contains("V–D–T"),
+        matches!(err, SplitError::PoissonOutsideNt { nu } if (nu - 0.3).abs() < 1e-15),
+        "{err:?}"
+    );
+    assert!(
+        msg.contains("-1 ≤ ν ≤ 1/4") && msg.contains("V–D–T"),
         "{msg}"
+    );
+    // The material refuses it alike, naming the ν given and the same way out.
+    let err = Material::new(1.0, 0.3, 30.0).law().expect_err("ν > 1/4");
+    assert_eq!(err, MaterialError::PoissonOutsideSplit { nu: 0.3 });
+    assert_eq!(err.field(), "poisson");
+    assert!(err.to_string().contains("V–D–T"), "{err}");
+    assert_eq!(
+        Material::new(1.0, 0.5, 30.0).moduli(),
+        Err(MaterialError::Poisson { nu: 0.5 })
     );
     let err = NormalTangential::from_young_poisson(1.0, 0.5).expect_err("ν = 1/2");
     assert_eq!(
@@ -132,9 +147,13 @@ fn out_of_range_poisson_ratio_points_to_the_vdt_split() {
         assert!(c.c_v > 0.0 && c.c_d > 0.0 && c.c_t > 0.0, "ν = {nu}: {c:?}");
     }
     let err = Vdt::from_isotropic(&Isotropic::from_lame(1.0, -0.1), 1.0).expect_err("μ < 0");
+    assert!(
+        matches!(err, SplitError::PoissonOutsideVdt { lambda, mu, .. } if lambda == 1.0 && mu == -0.1),
+        "{err:?}"
+    );
     assert!(err.to_string().contains("-1 < ν < 1/2"), "{err}");
     let err = Vdt::from_young_poisson(1.0, 0.2, -1.0).expect_err("η < 0");
-    assert!(err.to_string().contains("η = C_T/C_D = -1"), "{err}");
+    assert_eq!(err, SplitError::BadRatio { eta: -1.0 });
 }
 
 fn vdt_relations<const D: usize, const M: usize>(rule: &Rule<D>)
