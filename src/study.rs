@@ -301,7 +301,7 @@ pub fn run(problem: Problem, nu: f64, rule: &Rule<3>) -> Result<Case, StudyError
     let dirs = rule.directions()?;
     let (moduli, law) = law(nu)?;
     let model = Model::microplane_on_rule(dirs, law)?;
-    let history = drive(&model, &problem.path(), &Options::default())?;
+    let history = drive(&model, &problem.path(), &Options::default(), None)?;
     let distribution = Distribution::new(&history, dirs)?;
     Ok(Case {
         problem,

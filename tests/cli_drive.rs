@@ -112,6 +112,8 @@ fn bad_material_exits_2_naming_file_and_field_and_writes_nothing() {
     for (from, to, field) in [
         ("poisson = 0.2 ", "poisson = 0.3 ", "material.poisson"),
         ("friction = 30.0 ", "friction = 95.0 ", "material.friction"),
+        ("young = 30000.0 ", "young = -1.0 ", "material.young"),
+        ("yield = 0.0 ", "yield = -1.0 ", "material.yield"),
         ("friction = 30.0 ", "fricton = 30.0 ", "fricton"),
         ("\"12\" = 0.0 }", "}", "\"12\""),
     ] {

@@ -2,15 +2,17 @@
 //! tangent (quadratic convergence on a plastic step), step cutting and typed
 //! errors, load paths as data.
 
-use mohr_core::driver::{DriveError, LoadPath, Options, PathError, drive, drive_into, standard};
+use mohr_core::driver::{DriveError, LoadPath, Options, PathError, drive, standard};
 use mohr_core::driver::{History, from_mandel};
-use mohr_core::plasticity::{Flow, Law, Model};
-use mohr_core::{Isotropic, NormalTangential, Vector};
+use mohr_core::plasticity::{Flow, Model};
+use mohr_core::{Material, Vector};
 
 fn model(flow: Flow, y: f64) -> Model<3, 6> {
-    let c = NormalTangential::from_isotropic(&Isotropic::from_young_poisson(30000.0, 0.2).unwrap())
+    let law = Material::new(30000.0, 0.2, 30.0)
+        .with_yield(y)
+        .with_flow(flow)
+        .law()
         .unwrap();
-    let law = Law::new(c.c_n, c.c_t, 30.0, y, flow).unwrap();
     // 61 directions: at ν = 0.2 enough that some lie in the narrow sliding
     // band of plane-strain compression with Y = 0 (with 21 or 37 directions at
     // this ν they only open or stay elastic; at ν = 0 or 0.1 they slide too).
@@ -37,7 +39,7 @@ fn tensor(h: &History<3, 6>, step: usize, stress: bool, a: usize) -> f64 {
 fn plane_strain_compression_meets_every_prescribed_component() {
     let m = model(Flow::NonAssociated, 0.0);
     let path = standard::plane_strain_uniaxial_compression(-2e-3, 20, 0);
-    let h = drive(&m, &path, &Options::default()).unwrap();
+    let h = drive(&m, &path, &Options::default(), None).unwrap();
     assert_eq!(h.records.len(), 20);
     for (k, r) in h.records.iter().enumerate() {
         let scale = scale(&m, r, 0.0);
@@ -78,7 +80,7 @@ fn newton_converges_quadratically_on_plastic_steps() {
     for flow in [Flow::Associated, Flow::NonAssociated] {
         let m = model(flow, 0.0);
         let path = standard::plane_strain_uniaxial_compression(-2e-3, 10, 0);
-        let h = drive(&m, &path, &options).unwrap();
+        let h = drive(&m, &path, &options, None).unwrap();
         let mut orders = Vec::new();
         for r in h.records.iter().filter(|r| r.sliding > 0.0) {
             assert!(
@@ -118,7 +120,7 @@ fn newton_converges_quadratically_on_plastic_steps() {
 fn triaxial_compression_holds_the_confining_stress() {
     let m = model(Flow::NonAssociated, 0.0);
     let path = standard::triaxial_compression(10.0, -2e-3, 10, 1);
-    let h = drive(&m, &path, &Options::default()).unwrap();
+    let h = drive(&m, &path, &Options::default(), None).unwrap();
     assert_eq!(h.records.len(), path.steps());
     let tol = Options::default().tolerance;
     for (k, r) in h.records.iter().enumerate().skip(10) {
@@ -147,7 +149,7 @@ fn cyclic_simple_shear_dissipates() {
     // dissipate at this ν.
     let m = model(Flow::NonAssociated, 2.0);
     let path = standard::confined_simple_shear(4e-3, 10, 1);
-    let h = drive(&m, &path, &Options::default()).unwrap();
+    let h = drive(&m, &path, &Options::default(), None).unwrap();
     assert_eq!(h.records.len(), 50);
     // Closed cycle from the end of the first leg back to it: positive work ∮σ:dε.
     let mut work = 0.0;
@@ -168,6 +170,7 @@ fn csv_has_a_header_and_one_row_per_step() {
         &m,
         &standard::confined_simple_shear(1e-3, 5, 0),
         &Options::default(),
+        None,
     )
     .unwrap();
     let csv = h.to_csv();
@@ -204,35 +207,56 @@ stress = { "22" = 0.0, "12" = 0.0 }
 #[test]
 fn bad_paths_name_the_segment_and_component() {
     let m = model(Flow::NonAssociated, 0.0);
+    let key = |k: &str| k.to_string();
     let cases = [
         (
             "name='x'\n[[segment]]\nsteps=2\nstrain={'11'=0.0,'22'=0.0,'33'=0.0,'23'=0.0,'13'=0.0}\n",
-            "\"12\" is not prescribed",
+            Some(PathError::Missing {
+                segment: 1,
+                key: key("12"),
+            }),
         ),
         (
             "name='x'\n[[segment]]\nsteps=2\nstrain={'11'=0.0,'22'=0.0,'33'=0.0,'23'=0.0,'13'=0.0,'12'=0.0}\nstress={'11'=1.0}\n",
-            "both strain and stress",
+            Some(PathError::Twice {
+                segment: 1,
+                key: key("11"),
+            }),
         ),
         (
-            "name='x'\n[[segment]]\nsteps=2\nstrain={'14'=0.0}\n",
-            "unknown component \"14\"",
+            "name='x'\n[[segment]]\nsteps=0\n",
+            Some(PathError::NoSteps { segment: 1 }),
         ),
-        ("name='x'\n[[segment]]\nsteps=0\n", "at least 1"),
-        ("name='x'\nsegment=[]\n", "no segments"),
-        ("name='x'\n[[segment]]\nstep=1\n", "cannot read"),
+        ("name='x'\nsegment=[]\n", Some(PathError::Empty)),
+        // Variants whose other fields are checked below.
+        ("name='x'\n[[segment]]\nsteps=2\nstrain={'14'=0.0}\n", None),
+        ("name='x'\n[[segment]]\nstep=1\n", None),
     ];
-    for (text, msg) in cases {
+    for (text, want) in cases {
         let err = LoadPath::from_toml(text).and_then(|p| p.resolve::<3, 6>().map(|_| p));
         let e = match err {
             Err(e) => e,
-            Ok(p) => match drive(&m, &p, &Options::default()) {
+            Ok(p) => match drive(&m, &p, &Options::default(), None) {
                 Err(DriveError::Path(e)) => e,
                 other => panic!("{text}: {other:?}"),
             },
         };
-        assert!(e.to_string().contains(msg), "{e}");
-        if !matches!(e, PathError::Parse(_)) {
-            assert!(e.to_string().contains("segment") || e.to_string().contains("segments"));
+        match (&e, want) {
+            (e, Some(want)) => assert_eq!(e, &want),
+            (
+                PathError::UnknownComponent {
+                    segment, key, dim, ..
+                },
+                None,
+            ) => {
+                assert_eq!((*segment, key.as_str(), *dim), (1, "14", 3));
+            }
+            (PathError::Parse(_), None) => {}
+            (e, None) => panic!("{text}: {e:?}"),
+        }
+        // The message names the segment of every error that has one.
+        if !matches!(e, PathError::Parse(_) | PathError::Empty) {
+            assert!(e.to_string().starts_with("segment 1: "), "{e}");
         }
     }
 }
@@ -255,8 +279,15 @@ fn impossible_stress_ends_in_a_typed_error_after_cutting() {
         max_cuts: 3,
         ..Options::default()
     };
+    // The steps done, kept through the observer.
     let mut h = History::empty(&m, "pull");
-    let err = drive_into(&m, &path, &options, &mut h).unwrap_err();
+    let err = drive(
+        &m,
+        &path,
+        &options,
+        Some(&mut |record, state| h.push(record.clone(), state)),
+    )
+    .unwrap_err();
     match err {
         DriveError::Diverged {
             step,
@@ -270,6 +301,15 @@ fn impossible_stress_ends_in_a_typed_error_after_cutting() {
             assert_eq!(substeps, 8);
             assert!(residual.is_nan() || residual > options.tolerance);
             assert_eq!(h.records.len(), step - 1);
+            // ... and they are those of the path without the pull.
+            let alone = drive(
+                &m,
+                &standard::triaxial_compression(1.0, -1e-3, 5, 0),
+                &options,
+                None,
+            )
+            .unwrap();
+            assert_eq!(h.records[..alone.records.len()], alone.records[..]);
             assert!(err.to_string().contains(&format!("step {step}")));
         }
         other => panic!("{other:?}"),

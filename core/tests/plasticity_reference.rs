@@ -19,7 +19,7 @@ use mohr_core::driver::{Options, drive, standard};
 use mohr_core::mandel::{self, MandelVector};
 use mohr_core::plasticity::{Flow, Law, Model};
 use mohr_core::tensor2::{dyad, sym};
-use mohr_core::{Isotropic, NormalTangential, Tensor2, Vector};
+use mohr_core::{Material, Tensor2, Vector};
 
 const TOL: f64 = 1e-14;
 
@@ -43,9 +43,11 @@ fn reference(law: &Law, assoc: bool, en: f64, et: Vector<3>) -> (f64, Vector<3>)
 }
 
 fn law(nu: f64, y: f64, flow: Flow) -> Law {
-    let iso = Isotropic::from_young_poisson(30_000.0, nu).expect("admissible");
-    let c = NormalTangential::from_isotropic(&iso).expect("N–T range");
-    Law::new(c.c_n, c.c_t, 30.0, y, flow).expect("valid law")
+    Material::new(30_000.0, nu, 30.0)
+        .with_yield(y)
+        .with_flow(flow)
+        .law()
+        .expect("valid law")
 }
 
 /// A deterministic stream in [-1, 1) (no RNG crate needed for a reference test).
@@ -140,7 +142,7 @@ fn plane_strain_compression_stress_matches_the_independent_reference() {
             let law = law(nu, 0.0, Flow::NonAssociated);
             let model = Model::<3, 6>::microplane(pts.clone(), law).expect("model");
             let path = standard::plane_strain_uniaxial_compression(-2e-3, 20, 0);
-            let h = drive(&model, &path, &Options::default()).expect("converges");
+            let h = drive(&model, &path, &Options::default(), None).expect("converges");
             let last = h.records.last().expect("steps");
             let e = mandel::to_tensor2::<3, 6>(&last.strain);
             let mut s = Tensor2::<3>::zeros();

@@ -24,16 +24,16 @@
 //! ```
 //!
 //! Microplanes in 3-D (eqs. 59–68) with moduli $C_N$, $C_T$ from $(E, \nu)$ by
-//! eq. 44. Writes `STEM.history.csv` ([`mohr_core::driver::History::to_csv`])
+//! eq. 44: the `[material]` table is a [`mohr_core::Material`], which builds the law. Writes `STEM.history.csv` ([`mohr_core::driver::History::to_csv`])
 //! and `STEM.directions.csv` (final γ and opening per direction) into the
 //! output directory, each through a temporary file renamed over the target.
 
 use super::Failure;
+use mohr_core::Material;
 use mohr_core::driver::{
-    DriveError, History, LoadPath, Options, Segment, component_names, drive_observed, from_mandel,
+    DriveError, History, LoadPath, Options, Segment, component_names, drive, from_mandel,
 };
-use mohr_core::plasticity::{Flow, Law, LawError, Model};
-use mohr_core::{Isotropic, ModuliError, NormalTangential};
+use mohr_core::plasticity::{Law, Model};
 use mohr_quadrature::registry;
 use serde::Deserialize;
 use std::io::IsTerminal;
@@ -59,26 +59,8 @@ const DEFAULT_RULE: &str = "bazant-oh:21";
 /// Paths with at least this many steps show a progress bar on a terminal.
 const LONG_PATH: usize = 500;
 
-fn non_associated() -> Flow {
-    Flow::NonAssociated
-}
-
-/// The `[material]` table.
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct Material {
-    young: f64,
-    poisson: f64,
-    friction: f64,
-    #[serde(default, rename = "yield")]
-    yield_stress: f64,
-    #[serde(default = "non_associated")]
-    flow: Flow,
-    #[serde(default)]
-    hardening: f64,
-}
-
-/// The whole input file.
+/// The whole input file: the load path, the rule and the `[material]` table
+/// ([`Material`]).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct Input {
@@ -107,24 +89,8 @@ fn parse(file: &Path, text: &str) -> Result<Input, Failure> {
 
 /// The law of `[material]`; errors name the field.
 fn law(file: &Path, m: &Material) -> Result<Law, Failure> {
-    let field = |name: &str, msg: String| {
-        Failure::usage(format!("{}: material.{name}: {msg}", file.display()))
-    };
-    let iso = Isotropic::from_young_poisson(m.young, m.poisson).map_err(|e| match e {
-        ModuliError::PoissonOutOfRange { .. } => field("poisson", e.to_string()),
-        _ => field("young", e.to_string()),
-    })?;
-    let c = NormalTangential::from_isotropic(&iso).map_err(|e| field("poisson", e.to_string()))?;
-    let law = Law::new(c.c_n, c.c_t, m.friction, m.yield_stress, m.flow).map_err(|e| match e {
-        LawError::Stiffness { .. } => {
-            field("poisson", format!("{e} (C_T = 0 at ν = 1/4; give ν < 1/4)"))
-        }
-        LawError::Friction { .. } => field("friction", e.to_string()),
-        LawError::Yield { .. } => field("yield", e.to_string()),
-        LawError::Hardening { .. } => field("hardening", e.to_string()),
-    })?;
-    law.with_hardening(m.hardening)
-        .map_err(|e| field("hardening", e.to_string()))
+    m.law()
+        .map_err(|e| Failure::usage(format!("{}: material.{}: {e}", file.display(), e.field())))
 }
 
 /// Writes `contents` to `dir/name` through a temporary file renamed over it.
@@ -227,24 +193,25 @@ pub fn run(args: &Args) -> Result<(), Failure> {
         bar.set_message(path.name.clone());
         bar
     });
+    // The steps done, kept through the observer so that a failure still writes them.
     let mut history = History::empty(&model, &path.name);
-    let outcome = drive_observed(
+    let outcome = drive(
         &model,
         &path,
         &Options::default(),
-        &mut history,
-        &mut |_| {
+        Some(&mut |record, state| {
+            history.push(record.clone(), state);
             if let Some(bar) = &bar {
                 bar.inc(1);
             }
-        },
+        }),
     );
     if let Some(bar) = bar {
         bar.finish_and_clear();
     }
     let files = write_outputs(&args.out, &stem, &history)?;
     match outcome {
-        Ok(()) => super::print_out(&summary(&history, &rule_name, &files)),
+        Ok(_) => super::print_out(&summary(&history, &rule_name, &files)),
         Err(e @ DriveError::Diverged { .. }) => Err(Failure::runtime(format!(
             "{}: {e}; the {} steps done are in {} and {}",
             file.display(),

@@ -29,7 +29,8 @@ pub struct Record<const M: usize> {
     pub residuals: Vec<f64>,
     /// Fraction of directions sliding in the step.
     pub sliding: f64,
-    /// Fraction of directions open after the step.
+    /// Fraction of directions open after the step (both fractions as
+    /// [`State::fractions`](crate::plasticity::State::fractions) counts them).
     pub open: f64,
 }
 

@@ -3,17 +3,24 @@
 //! method with the consistent tangent, and records a [`History`].
 //!
 //! ```
+//! use mohr_core::Material;
 //! use mohr_core::driver::{drive, standard, Options};
-//! use mohr_core::plasticity::{Flow, Law, Model};
-//! use mohr_core::{Isotropic, NormalTangential, Vector};
+//! use mohr_core::plasticity::Model;
 //!
-//! let c = NormalTangential::from_isotropic(&Isotropic::from_young_poisson(30000.0, 0.2)?)?;
-//! let law = Law::new(c.c_n, c.c_t, 30.0, 0.0, Flow::NonAssociated)?;
+//! // E = 30000, ν = 0.2, φ = 30°; Y = 0 and non-associated flow by default.
+//! let law = Material::new(30000.0, 0.2, 30.0).law()?;
 //! let rule = mohr_quadrature::sphere("bazant-oh:21")?;
 //! let model = Model::microplane_on_rule(rule.directions()?, law)?;
 //! let path = standard::plane_strain_uniaxial_compression(-1e-3, 10, 0);
-//! let history = drive(&model, &path, &Options::default())?;
+//! let mut sliding = Vec::new();
+//! let history = drive(
+//!     &model,
+//!     &path,
+//!     &Options::default(),
+//!     Some(&mut |record, _state| sliding.push(record.sliding)),
+//! )?;
 //! assert_eq!(history.records.len(), 10);
+//! assert_eq!(sliding.len(), 10);
 //! println!("{}", history.to_csv());
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
@@ -23,7 +30,7 @@ mod newton;
 mod path;
 
 pub use history::{History, Record};
-pub use newton::{DriveError, Options, drive, drive_into, drive_observed};
+pub use newton::{DriveError, Observer, Options, drive};
 pub use path::{
     LoadPath, PathError, Resolved, Segment, component_names, from_mandel, standard, to_mandel,
 };

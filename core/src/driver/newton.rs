@@ -14,10 +14,10 @@
 //! driver stops with [`DriveError::Diverged`], keeping the steps done.
 
 use super::history::{History, Record};
-use super::path::{LoadPath, PathError};
+use super::path::{LoadPath, PathError, Resolved};
 use crate::mandel::{Dim, MandelDim, MandelMatrix, MandelVector};
-use crate::plasticity::{Branch, Model, State};
-use nalgebra::{DMatrix, DVector};
+use crate::plasticity::{Model, State};
+use nalgebra::{Const, DMatrix, DVector, DimMin, SMatrix, SVector};
 use thiserror::Error;
 
 /// Controls of the Newton iteration.
@@ -67,14 +67,45 @@ pub enum DriveError {
     },
 }
 
+/// A converged (sub-)step of [`newton`]; its residuals are in the caller's scratch.
 struct Solved<const M: usize> {
     eps: MandelVector<M>,
     sigma: MandelVector<M>,
     iterations: usize,
-    residuals: Vec<f64>,
 }
 
-/// Newton's method for one (sub-)step from the committed state `from`.
+/// Solves $\mathbf J\,\mathbf d = \mathbf b$ by nalgebra's LU with partial
+/// pivoting, on stack storage: no allocation per Newton iteration. `None` if
+/// the matrix is singular.
+fn solve<const M: usize>(j: &MandelMatrix<M>, b: &MandelVector<M>) -> Option<MandelVector<M>> {
+    // nalgebra's LU needs a dimension it can take the minimum of (a typenum
+    // one); the Mandel sizes are 3 (D = 2) and 6 (D = 3). The factorization
+    // is the same generic code on every storage, so the bits are those of a
+    // dynamic matrix (checked in this module's tests).
+    fn fixed<const N: usize>(j: &[f64], b: &[f64]) -> Option<SVector<f64, N>>
+    where
+        Const<N>: DimMin<Const<N>, Output = Const<N>>,
+    {
+        SMatrix::<f64, N, N>::from_column_slice(j)
+            .lu()
+            .solve(&SVector::<f64, N>::from_column_slice(b))
+    }
+    let d = |x: &[f64]| MandelVector::<M>::from_column_slice(x);
+    match M {
+        3 => fixed::<3>(j.as_slice(), b.as_slice()).map(|x| d(x.as_slice())),
+        6 => fixed::<6>(j.as_slice(), b.as_slice()).map(|x| d(x.as_slice())),
+        // No other Mandel size exists today; a new one would work, allocating.
+        _ => DMatrix::from_column_slice(M, M, j.as_slice())
+            .lu()
+            .solve(&DVector::from_column_slice(b.as_slice()))
+            .map(|x| d(x.as_slice())),
+    }
+}
+
+/// Newton's method for one (sub-)step from the committed state `from`; the
+/// relative residual of each iteration goes into `residuals` (cleared first;
+/// its capacity of `max_iterations + 1` is never exceeded, so nothing
+/// allocates). `Err` carries the smallest residual reached.
 #[allow(clippy::too_many_arguments)]
 fn newton<const D: usize, const M: usize>(
     model: &Model<D, M>,
@@ -84,6 +115,7 @@ fn newton<const D: usize, const M: usize>(
     stress_controlled: &[bool; M],
     target: &MandelVector<M>,
     options: &Options,
+    residuals: &mut Vec<f64>,
 ) -> Result<Solved<M>, f64>
 where
     Dim<D>: MandelDim<M>,
@@ -98,7 +130,7 @@ where
             eps[a] = target[a];
         }
     }
-    let mut residuals = Vec::new();
+    residuals.clear();
     let mut best = f64::INFINITY;
     let mut c = MandelMatrix::<M>::zeros();
     for it in 0..=options.max_iterations {
@@ -125,7 +157,6 @@ where
                 eps,
                 sigma,
                 iterations: it,
-                residuals,
             });
         }
         if it == options.max_iterations {
@@ -137,69 +168,156 @@ where
                 c[(a, a)] = 1.0;
             }
         }
-        // nalgebra's LU needs a typenum dimension; M is a const generic here,
-        // so solve on the dynamic copy (M ≤ 6, outside the material's hot loop).
-        let j = DMatrix::from_column_slice(M, M, c.as_slice());
-        match j.lu().solve(&DVector::from_column_slice((-r).as_slice())) {
-            Some(d) if d.iter().all(|x| x.is_finite()) => {
-                eps += MandelVector::<M>::from_column_slice(d.as_slice());
-            }
+        match solve(&c, &(-r)) {
+            Some(d) if d.iter().all(|x| x.is_finite()) => eps += d,
             _ => return Err(best),
         }
     }
     Err(best)
 }
 
-/// Runs `path` on `model` from the virgin state, appending one record per
-/// converged step to `history` (created by [`History`]'s fields or by [`drive`]);
-/// on failure the steps done stay in `history` and the final per-direction
-/// state is that of the last converged step.
-///
-/// # Errors
-/// [`DriveError::Path`] for an invalid path (nothing is run),
-/// [`DriveError::Diverged`] naming the step that could not be solved.
-pub fn drive_into<const D: usize, const M: usize>(
+/// The driver's material point between steps: the committed per-direction
+/// state with its strain and stress, and the scratch every step reuses.
+struct Point<const D: usize, const M: usize> {
+    committed: State<D>,
+    trial: State<D>,
+    step_start: State<D>,
+    eps: MandelVector<M>,
+    sigma: MandelVector<M>,
+    residuals: Vec<f64>,
+}
+
+/// A step that converged: Newton iterations summed over its sub-steps, and
+/// their number.
+struct Converged {
+    iterations: usize,
+    substeps: usize,
+}
+
+/// A step that did not converge with the cuts allowed: the smallest residual
+/// of the last attempt, and its number of sub-steps.
+struct Failed {
+    residual: f64,
+    substeps: usize,
+}
+
+/// The components a segment controls: stress where stress controlled, strain elsewhere.
+fn controlled<const M: usize>(
+    seg: &Resolved<M>,
+    eps: &MandelVector<M>,
+    sigma: &MandelVector<M>,
+) -> MandelVector<M> {
+    MandelVector::<M>::from_fn(|a, _| {
+        if seg.stress_controlled[a] {
+            sigma[a]
+        } else {
+            eps[a]
+        }
+    })
+}
+
+/// One step of segment `seg` from `point` to `target`, predicting the free
+/// components by `increment`: solved by [`newton`], cut into 2, 4, 8… equal
+/// sub-steps from the step's start while it fails and cuts remain. On success
+/// `point` is at the end of the step and `point.residuals` holds the last
+/// sub-step's residuals; on failure `point` is back at the step's start.
+fn step_with_cuts<const D: usize, const M: usize>(
     model: &Model<D, M>,
-    path: &LoadPath,
+    point: &mut Point<D, M>,
+    seg: &Resolved<M>,
+    target: &MandelVector<M>,
+    increment: &MandelVector<M>,
     options: &Options,
-    history: &mut History<D, M>,
-) -> Result<(), DriveError>
+) -> Result<Converged, Failed>
 where
     Dim<D>: MandelDim<M>,
 {
-    drive_observed(model, path, options, history, &mut |_| {})
+    point.step_start.clone_from(&point.committed);
+    let (eps0, sigma0) = (point.eps, point.sigma);
+    let from_value = controlled(seg, &eps0, &sigma0);
+    let mut substeps = 1usize;
+    let mut cuts = 0;
+    loop {
+        let mut iterations = 0;
+        let mut failed = None;
+        for j in 1..=substeps {
+            let t = from_value + (target - from_value) * (j as f64 / substeps as f64);
+            let guess = point.eps + increment / substeps as f64;
+            match newton(
+                model,
+                &point.committed,
+                &mut point.trial,
+                &guess,
+                &seg.stress_controlled,
+                &t,
+                options,
+                &mut point.residuals,
+            ) {
+                Ok(s) => {
+                    std::mem::swap(&mut point.committed, &mut point.trial);
+                    point.eps = s.eps;
+                    point.sigma = s.sigma;
+                    iterations += s.iterations;
+                }
+                Err(best) => {
+                    failed = Some(best);
+                    break;
+                }
+            }
+        }
+        let Some(residual) = failed else {
+            return Ok(Converged {
+                iterations,
+                substeps,
+            });
+        };
+        point.committed.clone_from(&point.step_start);
+        (point.eps, point.sigma) = (eps0, sigma0);
+        if cuts == options.max_cuts {
+            return Err(Failed { residual, substeps });
+        }
+        cuts += 1;
+        substeps *= 2;
+    }
 }
 
-/// [`drive_into`], calling `on_step` with each converged step's record as it
-/// is appended (e.g. to advance a progress bar over [`LoadPath::steps`]).
+/// The per-step observer of [`drive`]: called with each converged step's
+/// record and the per-direction state the step ends in.
+pub type Observer<'a, const D: usize, const M: usize> = &'a mut dyn FnMut(&Record<M>, &State<D>);
+
+/// Runs `path` on `model` from the virgin state and returns its [`History`]:
+/// the one entry point of the driver (`mohr drive`, the §4.3 study, the
+/// report). `observer`, if given, is called after each converged step with
+/// its record and the per-direction state it ends in, e.g. to advance a
+/// progress bar over [`LoadPath::steps`] or, with [`History::push`], to keep
+/// the steps done before a failure.
 ///
 /// # Errors
-/// As [`drive_into`].
-pub fn drive_observed<const D: usize, const M: usize>(
+/// [`DriveError::Path`] for an invalid path (nothing is run),
+/// [`DriveError::Diverged`] naming the step that could not be solved (the
+/// observer has seen every step before it).
+pub fn drive<const D: usize, const M: usize>(
     model: &Model<D, M>,
     path: &LoadPath,
     options: &Options,
-    history: &mut History<D, M>,
-    on_step: &mut dyn FnMut(&Record<M>),
-) -> Result<(), DriveError>
+    mut observer: Option<Observer<'_, D, M>>,
+) -> Result<History<D, M>, DriveError>
 where
     Dim<D>: MandelDim<M>,
 {
     let segments = path.resolve::<D, M>()?;
-    let mut committed = model.initial_state();
-    let mut trial = model.initial_state();
-    let mut step_start = model.initial_state();
-    let (mut eps, mut sigma) = (MandelVector::<M>::zeros(), MandelVector::<M>::zeros());
-    let mut step = 0;
-    let finish = |history: &mut History<D, M>, s: &State<D>| {
-        history.gamma.clone_from(&s.gamma);
-        history.opening.clone_from(&s.opening);
+    let mut history = History::empty(model, &path.name);
+    let mut point = Point {
+        committed: model.initial_state(),
+        trial: model.initial_state(),
+        step_start: model.initial_state(),
+        eps: MandelVector::<M>::zeros(),
+        sigma: MandelVector::<M>::zeros(),
+        residuals: Vec::with_capacity(options.max_iterations + 1),
     };
+    let mut step = 0;
     for (si, seg) in segments.iter().enumerate() {
-        let value = |e: &MandelVector<M>, s: &MandelVector<M>| {
-            MandelVector::<M>::from_fn(|a, _| if seg.stress_controlled[a] { s[a] } else { e[a] })
-        };
-        let start = value(&eps, &sigma);
+        let start = controlled(seg, &point.eps, &point.sigma);
         // Predictor for the free components: the previous step's strain
         // increment within the segment (none at its start, where the
         // loading may turn).
@@ -207,79 +325,31 @@ where
         for k in 1..=seg.steps {
             step += 1;
             let target = start + (seg.target - start) * (k as f64 / seg.steps as f64);
-            step_start.clone_from(&committed);
-            let (eps0, sigma0) = (eps, sigma);
-            let mut substeps = 1usize;
-            let mut cuts = 0;
-            let outcome = loop {
-                let from_value = value(&eps0, &sigma0);
-                let mut iterations = 0;
-                let mut result = Ok(Vec::new());
-                for j in 1..=substeps {
-                    let t = from_value + (target - from_value) * (j as f64 / substeps as f64);
-                    let guess = eps + increment / substeps as f64;
-                    match newton(
-                        model,
-                        &committed,
-                        &mut trial,
-                        &guess,
-                        &seg.stress_controlled,
-                        &t,
-                        options,
-                    ) {
-                        Ok(s) => {
-                            std::mem::swap(&mut committed, &mut trial);
-                            eps = s.eps;
-                            sigma = s.sigma;
-                            iterations += s.iterations;
-                            result = Ok(s.residuals);
-                        }
-                        Err(best) => {
-                            result = Err(best);
-                            break;
-                        }
-                    }
-                }
-                match result {
-                    Ok(residuals) => break Ok((iterations, residuals)),
-                    Err(_) if cuts < options.max_cuts => {
-                        cuts += 1;
-                        substeps *= 2;
-                        committed.clone_from(&step_start);
-                        (eps, sigma) = (eps0, sigma0);
-                    }
-                    Err(best) => break Err(best),
-                }
-            };
-            match outcome {
-                Ok((iterations, residuals)) => {
-                    increment = eps - eps0;
-                    // Open here means an opening g > 0, not the branch: a plane that
-                    // reached the apex exactly (g = 0) counts as neither.
-                    let (sliding, _) = committed.fractions();
-                    let open = committed.opening.iter().filter(|&&g| g > 0.0).count() as f64
-                        / committed.len() as f64;
-                    debug_assert!(
-                        committed.branch.iter().all(|b| *b != Branch::Open) || open > 0.0
-                    );
-                    history.records.push(Record {
+            let eps0 = point.eps;
+            match step_with_cuts(model, &mut point, seg, &target, &increment, options) {
+                Ok(Converged {
+                    iterations,
+                    substeps,
+                }) => {
+                    increment = point.eps - eps0;
+                    let (sliding, open) = point.committed.fractions();
+                    let record = Record {
                         step,
                         segment: si + 1,
-                        strain: eps,
-                        stress: sigma,
+                        strain: point.eps,
+                        stress: point.sigma,
                         iterations,
                         substeps,
-                        residuals,
+                        residuals: point.residuals.clone(),
                         sliding,
                         open,
-                    });
-                    if let Some(record) = history.records.last() {
-                        on_step(record);
+                    };
+                    if let Some(observe) = observer.as_deref_mut() {
+                        observe(&record, &point.committed);
                     }
+                    history.push(record, &point.committed);
                 }
-                Err(residual) => {
-                    committed.clone_from(&step_start);
-                    finish(history, &committed);
+                Err(Failed { residual, substeps }) => {
                     return Err(DriveError::Diverged {
                         step,
                         segment: si + 1,
@@ -291,25 +361,6 @@ where
             }
         }
     }
-    finish(history, &committed);
-    Ok(())
-}
-
-/// Runs `path` on `model` and returns its [`History`]: the entry point for
-/// the CLI and the report (`mohr drive`).
-///
-/// # Errors
-/// As [`drive_into`]; use that to keep the steps done before a failure.
-pub fn drive<const D: usize, const M: usize>(
-    model: &Model<D, M>,
-    path: &LoadPath,
-    options: &Options,
-) -> Result<History<D, M>, DriveError>
-where
-    Dim<D>: MandelDim<M>,
-{
-    let mut history = History::empty(model, &path.name);
-    drive_into(model, path, options, &mut history)?;
     Ok(history)
 }
 
@@ -317,7 +368,9 @@ impl<const D: usize, const M: usize> History<D, M>
 where
     Dim<D>: MandelDim<M>,
 {
-    /// An empty history for `model`, to be filled by [`drive_into`].
+    /// An empty history for `model`: no steps, virgin directions. [`drive`]
+    /// fills one; an observer of [`drive`] can fill another with
+    /// [`History::push`].
     pub fn empty(model: &Model<D, M>, name: &str) -> Self {
         Self {
             name: name.to_string(),
@@ -326,5 +379,69 @@ where
             gamma: vec![0.0; model.len()],
             opening: vec![0.0; model.len()],
         }
+    }
+
+    /// Appends a converged step and makes `state`, the per-direction state it
+    /// ends in, the history's final $\gamma$ and opening.
+    ///
+    /// # Panics
+    /// If `state` has another number of directions than the history: a
+    /// programming error (a state of another model), not a user input.
+    pub fn push(&mut self, record: Record<M>, state: &State<D>) {
+        self.records.push(record);
+        self.gamma.copy_from_slice(&state.gamma);
+        self.opening.copy_from_slice(&state.opening);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The LU of a dynamic matrix, as the driver solved before [`solve`].
+    fn dynamic<const M: usize>(j: &MandelMatrix<M>, b: &MandelVector<M>) -> Option<Vec<f64>> {
+        DMatrix::from_column_slice(M, M, j.as_slice())
+            .lu()
+            .solve(&DVector::from_column_slice(b.as_slice()))
+            .map(|x| x.as_slice().to_vec())
+    }
+
+    fn same_bits<const M: usize>(seed: u64) {
+        let mut state = seed;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        };
+        for case in 0..500 {
+            let mut j = MandelMatrix::<M>::from_fn(|_, _| next() * 1e4);
+            let b = MandelVector::<M>::from_fn(|_, _| next());
+            match case % 5 {
+                // the Newton matrix: unit rows for strain-controlled components
+                1 => {
+                    j.row_mut(case % M).fill(0.0);
+                    j[(case % M, case % M)] = 1.0;
+                }
+                // a zero column: singular
+                2 => j.column_mut(case % M).fill(0.0),
+                // ties in the pivot search
+                3 => j.column_mut(0).fill(0.5),
+                _ => {}
+            }
+            let ours = solve(&j, &b).map(|x| x.as_slice().to_vec());
+            let theirs = dynamic(&j, &b);
+            let bits = |v: &Option<Vec<f64>>| {
+                v.as_ref()
+                    .map(|x| x.iter().map(|y| y.to_bits()).collect::<Vec<_>>())
+            };
+            assert_eq!(bits(&ours), bits(&theirs), "M = {M}, case {case}: {j}");
+        }
+    }
+
+    #[test]
+    fn stack_lu_solves_bit_for_bit_as_the_dynamic_one() {
+        same_bits::<3>(1);
+        same_bits::<6>(2);
     }
 }
