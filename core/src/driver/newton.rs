@@ -1,5 +1,6 @@
-//! Newton's method on the free strain components of one step, with
-//! automatic step cutting, and the loop over a path.
+//! Newton's method on the free strain components of one step
+//! ([`newton`]), automatic step cutting ([`step_with_cuts`]), and the loop
+//! over a path ([`drive`]).
 //!
 //! In a step with target $\mathbf y$ (strain where strain controlled, stress
 //! where stress controlled) the unknown is the strain $\boldsymbol\varepsilon$; the
@@ -11,7 +12,9 @@
 //! and open directions has settled. A step that does not converge — too many
 //! iterations, a singular matrix, a non-finite residual — is cut into 2, 4, 8…
 //! sub-steps from the last converged state; when the cuts are used up the
-//! driver stops with [`DriveError::Diverged`], keeping the steps done.
+//! driver stops with [`DriveError::Diverged`] (an [`Observer`] has seen the
+//! steps done). Nothing allocates per Newton iteration: the states, the
+//! residual buffer and the linear solve's storage are reused or on the stack.
 
 use super::history::{History, Record};
 use super::path::{LoadPath, PathError, Resolved};
