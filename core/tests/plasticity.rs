@@ -14,7 +14,7 @@ use mohr_core::granular::continuum::Packing;
 use mohr_core::mandel::{self, MandelMatrix, MandelVector};
 use mohr_core::plasticity::kernel::return_map;
 use mohr_core::plasticity::{
-    Branch, ContactGroup, Dispatch, FactorOrder, Flow, Law, Model, Model2, Model3, State,
+    Branch, ContactGroup, Dispatch, Flow, Law, Model, Model2, Model3, State,
 };
 use mohr_core::{Isotropic, NormalTangential, Tensor2, Vector};
 

@@ -84,7 +84,7 @@ where
         tolerance: RESIDUAL_FLOOR,
         ..Options::default()
     };
-    let steps = newton_orders(&drive(model, path, &options)?);
+    let steps = newton_orders(&drive(model, path, &options, None)?);
     if steps.iter().all(|s| s.order.is_none()) {
         return Err(EvidenceError::NoOrder {
             floor: RESIDUAL_FLOOR,
