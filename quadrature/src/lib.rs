@@ -2,9 +2,9 @@
 //!
 //! Every rule stores unit points and weights summing to one (a mean over the
 //! sphere, the paper's eq. 45 divided by $|S^{D-1}|$). Its degree of exactness
-//! is certified by the test suite (`tests/certification/`): every spherical
-//! harmonic of degree $1\le l\le p$ integrates to zero within $10^{-14}$ and
-//! degree $p+1$ does not.
+//! is certified by the test suite (`tests/certification/`) with a
+//! [`Certificate`]: every spherical harmonic of degree $1\le l\le p$ integrates
+//! to zero within $10^{-14}$ and degree $p+1$ does not.
 //!
 //! ```
 //! let rule = mohr_quadrature::sphere("lebedev:17").unwrap();
@@ -18,6 +18,7 @@
 #![deny(missing_docs)]
 
 pub mod accumulate;
+pub mod certificate;
 mod circle;
 pub mod error;
 mod fibonacci;
@@ -32,6 +33,7 @@ pub mod registry;
 pub mod rule;
 
 pub use accumulate::Accumulate;
+pub use certificate::{Certificate, CertificateError};
 pub use error::QuadratureError;
 pub use octahedral::OctOrbit;
 pub use random::random_rotation;

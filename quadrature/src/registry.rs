@@ -16,7 +16,8 @@
 //! random rotation from seed `S`, [`Rule::randomly_rotated`]).
 //!
 //! Built-in rules are expanded once, on first use, and served as
-//! `&'static Rule` (or [`Cow::Borrowed`]) without allocation.
+//! [`Cow::Borrowed`] without allocation; generated rules are [`Cow::Owned`].
+//! Lookups by name and by degree return the same kind of value.
 
 use std::borrow::Cow;
 use std::sync::OnceLock;
@@ -140,8 +141,8 @@ pub fn circle(name: &str) -> Result<Cow<'static, Rule<2>>, QuadratureError> {
 ///
 /// # Errors
 /// [`QuadratureError::DegreeTooHigh`] beyond the highest certified degree.
-pub fn sphere_by_degree(p: u32) -> Result<&'static Rule<3>, QuadratureError> {
-    by_degree(sphere_rules(), p, 2)
+pub fn sphere_by_degree(p: u32) -> Result<Cow<'static, Rule<3>>, QuadratureError> {
+    by_degree(sphere_rules(), p, 2).map(Cow::Borrowed)
 }
 
 /// The equally spaced circle rule with the fewest points and degree $\ge p$:
@@ -288,12 +289,51 @@ fn count(name: &str, args: &[&str], form: &'static str) -> Result<usize, Quadrat
 fn parse_count(name: &str, n: &str, form: &'static str) -> Result<usize, QuadratureError> {
     match n.parse::<usize>() {
         Ok(n) if (1..=MAX_POINTS).contains(&n) => Ok(n),
-        _ => Err(bad(
-            name,
-            format!("N = `{n}` is not an integer in 1..={MAX_POINTS}"),
-            form,
-        )),
+        _ => Err(count_error(name, n, form)),
     }
+}
+
+fn count_error(name: &str, n: &str, form: &'static str) -> QuadratureError {
+    bad(
+        name,
+        format!("N = `{n}` is not an integer in 1..={MAX_POINTS}"),
+        form,
+    )
+}
+
+impl Rule<3> {
+    /// `n` i.i.d. uniform points on $S^2$ with weights $1/n$, drawn from `seed`:
+    /// the rule named `montecarlo:N:seed=S`, without going through its name.
+    ///
+    /// # Errors
+    /// [`QuadratureError::BadName`] for `n` outside `1..=`[`MAX_POINTS`].
+    pub fn monte_carlo(n: usize, seed: u64) -> Result<Self, QuadratureError> {
+        checked_montecarlo(n, seed)
+    }
+}
+
+impl Rule<2> {
+    /// `n` i.i.d. uniform points on $S^1$ with weights $1/n$, drawn from `seed`:
+    /// the rule named `montecarlo:N:seed=S`, without going through its name.
+    ///
+    /// # Errors
+    /// [`QuadratureError::BadName`] for `n` outside `1..=`[`MAX_POINTS`].
+    pub fn monte_carlo(n: usize, seed: u64) -> Result<Self, QuadratureError> {
+        checked_montecarlo(n, seed)
+    }
+}
+
+/// [`random::montecarlo`] without the antithetic option, after the range check
+/// of the named form.
+fn checked_montecarlo<const D: usize>(n: usize, seed: u64) -> Result<Rule<D>, QuadratureError>
+where
+    random::Uniform: random::UniformDirection<D>,
+{
+    if !(1..=MAX_POINTS).contains(&n) {
+        let name = format!("montecarlo:{n}:seed={seed}");
+        return Err(count_error(&name, &n.to_string(), MONTECARLO_FORM));
+    }
+    Ok(random::montecarlo(n, seed, false))
 }
 
 fn parse_seed(name: &str, seed: &str, form: &'static str) -> Result<u64, QuadratureError> {
@@ -350,6 +390,35 @@ mod tests {
             MONTECARLO_FORM.contains(&format!("N <= {MAX_POINTS}")),
             "{MONTECARLO_FORM}"
         );
+    }
+
+    #[test]
+    fn monte_carlo_is_the_named_rule() {
+        for (n, seed) in [(1, 0), (37, 7), (1000, 42)] {
+            let name = format!("montecarlo:{n}:seed={seed}");
+            assert_eq!(
+                Rule::<3>::monte_carlo(n, seed).as_ref(),
+                Ok(sphere(&name).expect("valid name").as_ref())
+            );
+            assert_eq!(
+                Rule::<2>::monte_carlo(n, seed).as_ref(),
+                Ok(circle(&name).expect("valid name").as_ref())
+            );
+        }
+        for n in [0, MAX_POINTS + 1] {
+            let named = sphere(&format!("montecarlo:{n}:seed=3")).map(|_| ());
+            assert_eq!(Rule::<3>::monte_carlo(n, 3).map(|_| ()), named);
+            assert!(
+                matches!(named, Err(QuadratureError::BadName { form, .. }) if form == MONTECARLO_FORM)
+            );
+        }
+    }
+
+    #[test]
+    fn lookups_by_degree_borrow_the_built_in_rules() {
+        assert!(matches!(sphere_by_degree(17), Ok(Cow::Borrowed(_))));
+        assert!(matches!(circle_by_degree(9), Ok(Cow::Borrowed(_))));
+        assert!(matches!(circle_by_degree(10), Ok(Cow::Owned(_))));
     }
 
     #[test]

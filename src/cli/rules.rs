@@ -2,7 +2,8 @@
 //! registry table, one rule's points and weights, and its per-degree errors.
 
 use super::Failure;
-use crate::report::quadrature::{Certificate, EXACT, INEXACT, REGISTRY_COLUMNS, registry_rows};
+use crate::report::quadrature::{REGISTRY_COLUMNS, registry_rows};
+use mohr_quadrature::certificate::{Certificate, EXACT, INEXACT};
 use mohr_quadrature::{QuadratureError, Rule, circle, circle_table, sphere, sphere_table};
 use std::borrow::Cow;
 use std::fmt::Write as _;

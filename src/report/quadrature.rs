@@ -4,14 +4,15 @@
 //! 21-direction sets of the paper's Fig. 8, and the findings on the 37- and
 //! 61-direction rules, every number computed from the registry.
 //!
-//! The table rows and the per-degree certificate are shared with `mohr rules`.
+//! The table rows are shared with `mohr rules`; the per-degree certificate is
+//! mohr-quadrature's [`Certificate`], the one the test suite decides with.
 
 use super::plot::{self, Axes, Hemisphere, Series};
 use super::{Figure, Report, ReportError, Section};
 use mohr_core::fabric::projection_means;
 use mohr_core::mandel::from_tensor4;
 use mohr_core::{Dim, Isotropic, MandelDim, MandelMatrix, NormalTangential, Tensor4, Vector};
-use mohr_quadrature::harmonics::{circle_errors, sphere_errors};
+use mohr_quadrature::certificate::{Certificate, EXACT, INEXACT};
 use mohr_quadrature::{Rule, RuleInfo, circle_rules, circle_table, sphere, sphere_table};
 use mohr_verify::decimal::round_significant;
 use mohr_verify::{mean_nn, mean_tt, sphere_moment};
@@ -44,83 +45,6 @@ pub(crate) fn registry_rows(table: &[RuleInfo]) -> Vec<[String; 6]> {
             ]
         })
         .collect()
-}
-
-/// The exactness threshold of the certification suite
-/// (`quadrature/tests/certification/degree.rs`): $e_l \le 10^{-14}$ for $1\le l\le p$.
-pub(crate) const EXACT: f64 = 1e-14;
-/// Its failure threshold: $e_{p+1} > 10^{-6}$.
-pub(crate) const INEXACT: f64 = 1e-6;
-
-/// The per-degree errors $e_l$ of a rule ([`sphere_errors`], [`circle_errors`])
-/// for $l \le p + 2$, and what they say about its claimed degree $p$.
-#[derive(Debug, Clone, PartialEq)]
-pub(crate) struct Certificate {
-    /// The rule's name.
-    pub(crate) name: String,
-    /// The degree in the rule's metadata (`None` for random rules).
-    pub(crate) claimed: Option<u32>,
-    /// $e_0 = |\sum_c w_c - 1|$, $e_1$, … .
-    pub(crate) errors: Vec<f64>,
-    /// A direction set (`…:directions`) integrates even integrands only: odd
-    /// $l$ do not count.
-    pub(crate) even_only: bool,
-}
-
-/// Highest degree listed for a rule that claims none.
-const UNCLAIMED_LMAX: usize = 6;
-
-impl Certificate {
-    fn lmax(claimed: Option<u32>) -> usize {
-        claimed.map_or(UNCLAIMED_LMAX, |p| p as usize + 2)
-    }
-
-    fn new<const D: usize>(rule: &Rule<D>, errors: impl FnOnce(usize) -> Vec<f64>) -> Self {
-        let meta = rule.meta();
-        Self {
-            name: meta.name.clone(),
-            claimed: meta.degree,
-            errors: errors(Self::lmax(meta.degree)),
-            even_only: meta.name.contains(":directions"),
-        }
-    }
-
-    /// The certificate of a rule on $S^2$.
-    pub(crate) fn sphere(rule: &Rule<3>) -> Self {
-        Self::new(rule, |l| sphere_errors(rule, l))
-    }
-
-    /// The certificate of a rule on $S^1$.
-    pub(crate) fn circle(rule: &Rule<2>) -> Self {
-        Self::new(rule, |l| circle_errors(rule, l))
-    }
-
-    /// Whether degree `l` counts (all, or the even ones for a direction set).
-    pub(crate) fn counts(&self, l: usize) -> bool {
-        !self.even_only || l.is_multiple_of(2)
-    }
-
-    /// The largest $p$ with $e_l \le$ [`EXACT`] for every counted $1\le l\le p$,
-    /// within the degrees computed.
-    pub(crate) fn measured(&self) -> usize {
-        (1..self.errors.len())
-            .find(|&l| self.counts(l) && self.errors[l] > EXACT)
-            .map_or(self.errors.len() - 1, |l| l - 1)
-    }
-
-    /// The first counted degree above the claim, where the error must be large.
-    pub(crate) fn next(&self) -> Option<usize> {
-        let p = self.claimed? as usize;
-        (p + 1..self.errors.len()).find(|&l| self.counts(l))
-    }
-
-    /// `Some(true)` when the errors confirm the claimed degree exactly (exact
-    /// up to it, $e > $ [`INEXACT`] just above it), `None` when none is claimed.
-    pub(crate) fn confirms(&self) -> Option<bool> {
-        let p = self.claimed? as usize;
-        let next = self.next()?;
-        Some(self.measured() >= p && self.measured() < next && self.errors[next] > INEXACT)
-    }
 }
 
 fn fail(reason: impl ToString) -> ReportError {
@@ -290,7 +214,7 @@ fn findings(body: &mut String) -> Result<(), ReportError> {
          The rule does integrate $\\langle x^{{12}}\\rangle$ (error ${}$), which a monomial \
          test along the axes sees; the other degree-12 harmonics it misses.\n",
         tex(EXACT),
-        tex(max_error(&c37, p)),
+        tex(max_exact(&c37)?),
         p + 1,
         tex(c37.errors[p + 1]),
         tex(x12),
@@ -319,7 +243,7 @@ fn findings(body: &mut String) -> Result<(), ReportError> {
         resolved.len(),
         resolved.min_weight(),
         published.min_weight(),
-        tex(max_error(&cr, pr)),
+        tex(max_exact(&cr)?),
         pr + 1,
         tex(cr.errors[pr + 1]),
         tex(errors::<3, 6>(&published, &r3).2),
@@ -339,9 +263,10 @@ fn tex(x: f64) -> String {
     }
 }
 
-/// $\max_{1\le l\le p} e_l$.
-fn max_error(c: &Certificate, p: usize) -> f64 {
-    c.errors[1..=p].iter().copied().fold(0.0, f64::max)
+/// $\max_{1\le l\le p} e_l$ of the claimed degree $p$.
+fn max_exact(c: &Certificate) -> Result<f64, ReportError> {
+    c.max_exact_error()
+        .ok_or_else(|| fail(format!("{} has no degree", c.name)))
 }
 
 /// The 21-direction rules on the upper hemisphere (the paper's Fig. 8).
@@ -438,19 +363,6 @@ pub(super) fn add(report: &mut Report) -> Result<(), ReportError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn an_over_claimed_degree_is_not_confirmed() {
-        let rule = sphere("bazant-oh:37").expect("built-in rule");
-        let mut c = Certificate::sphere(&rule);
-        assert_eq!((c.claimed, c.confirms()), (Some(11), Some(true)));
-        c.claimed = Some(13);
-        c.errors = sphere_errors(&rule, 15);
-        assert_eq!(c.measured(), 11);
-        assert_eq!(c.confirms(), Some(false));
-        c.claimed = Some(9);
-        assert_eq!(c.confirms(), Some(false), "under-claimed");
-    }
 
     #[test]
     fn numbers_are_typeset_with_three_digits() {

@@ -1,58 +1,34 @@
 //! The certified degree of every built-in rule is exactly right: with $Y_{lm}$
 //! normalised to mean square one, $e_l \le 10^{-14}$ for $1 \le l \le p$ and
-//! $e_{p+1} > 10^{-6}$ (`harmonics::sphere_errors`). Run with `--nocapture`
-//! to print the table.
+//! $e_{p+1} > 10^{-6}$ (`harmonics::sphere_errors`), decided by
+//! [`Certificate::check`] (whose docs derive the thresholds). Run with
+//! `--nocapture` to print the table.
 
 use mohr_quadrature::harmonics::{circle_errors, sphere_errors};
-use mohr_quadrature::{Rule, circle_rules, sphere_rules};
+use mohr_quadrature::{Certificate, Rule, circle_rules, sphere_rules};
 
 use crate::common::mass_tolerance;
 
-/// The exactness threshold of the issue: far above the rounding of a
-/// certified rule (≈ 1e-16 · √(number of harmonics)), far below any real error.
-const EXACT: f64 = 1e-14;
-/// The failure threshold at degree p + 1.
-const INEXACT: f64 = 1e-6;
-
-/// Checks `errors` (e_0 … e_{p+1}) against degree `p`; for direction sets only
-/// the even degrees count. Returns (max e_l for 1 ≤ l ≤ p, e_{p+1}).
-fn check(name: &str, p: usize, errors: &[f64], even_only: bool, mass_tol: f64) -> (f64, f64) {
-    assert!(errors[0] <= mass_tol, "{name}: Σw − 1 = {}", errors[0]);
-    let counted = |l: &usize| !even_only || l.is_multiple_of(2);
-    let max = (1..=p)
-        .filter(counted)
-        .map(|l| errors[l])
-        .fold(0.0, f64::max);
-    for l in (1..=p).filter(counted) {
-        assert!(
-            errors[l] <= EXACT,
-            "{name}: e_{l} = {:.3e} > {EXACT:e} (degree {p} claimed)",
-            errors[l]
-        );
-    }
-    let next = if even_only {
-        p + 1 + (p + 1) % 2
-    } else {
-        p + 1
-    };
+/// Checks the errors `errors` (e_0 … at least the first counted degree above
+/// `p`) of `rule` against degree `p`; for direction sets only the even degrees
+/// count. Returns (max e_l for the counted 1 ≤ l ≤ p, e at the next counted degree).
+fn check<const D: usize>(rule: &Rule<D>, p: usize, errors: Vec<f64>, mass_tol: f64) -> (f64, f64) {
+    let c = Certificate::from_errors(rule.meta(), errors);
     assert!(
-        errors[next] > INEXACT,
-        "{name}: e_{next} = {:.3e}: degree {p} is under-claimed",
-        errors[next]
+        c.errors[0] <= mass_tol,
+        "{}: Σw − 1 = {}",
+        c.name,
+        c.errors[0]
     );
-    (max, errors[next])
+    assert_eq!(c.check(), Ok(p as u32), "{}", c.name);
+    let next = c.next().expect("checked");
+    (c.max_exact_error().expect("checked"), c.errors[next])
 }
 
 fn certify_sphere(rules: impl Iterator<Item = &'static Rule<3>>) {
     for rule in rules {
         let p = rule.meta().degree.expect("built-in rules have a degree") as usize;
-        let (max, next) = check(
-            &rule.meta().name,
-            p,
-            &sphere_errors(rule, p + 1),
-            false,
-            mass_tolerance(rule),
-        );
+        let (max, next) = check(rule, p, sphere_errors(rule, p + 1), mass_tolerance(rule));
         println!(
             "{:<28} points {:>5}  degree {p:>3}  max e_l {max:.2e}  e_p+1 {next:.2e}",
             rule.meta().name,
@@ -116,26 +92,14 @@ fn direction_sets_are_exact_for_even_harmonics() {
             .directions()
             .expect("built-in sphere rules are antipodal");
         let p = rule.meta().degree.unwrap_or(0) as usize;
-        check(
-            &half.meta().name,
-            p,
-            &sphere_errors(half, p + 2),
-            true,
-            mass_tolerance(half),
-        );
+        check(half, p, sphere_errors(half, p + 2), mass_tolerance(half));
     }
     for rule in circle_rules() {
         let half = rule
             .directions()
             .expect("built-in circle rules have even N");
         let p = rule.meta().degree.unwrap_or(0) as usize;
-        check(
-            &half.meta().name,
-            p,
-            &circle_errors(half, p + 2),
-            true,
-            1e-15,
-        );
+        check(half, p, circle_errors(half, p + 2), 1e-15);
     }
 }
 
@@ -147,25 +111,13 @@ fn rotated_rules_keep_their_degree() {
         for seed in [1, 2] {
             let rotated = rule.randomly_rotated(seed);
             let p = rotated.meta().degree.unwrap_or(0) as usize;
-            check(
-                &rotated.meta().name,
-                p,
-                &sphere_errors(&rotated, p + 1),
-                false,
-                1e-15,
-            );
+            check(&rotated, p, sphere_errors(&rotated, p + 1), 1e-15);
         }
     }
     for n in [5, 16, 64] {
         let rotated =
             mohr_quadrature::circle(&format!("circle:{n}:rotated=3")).expect("valid name");
-        check(
-            &rotated.meta().name,
-            n - 1,
-            &circle_errors(&rotated, n),
-            false,
-            1e-15,
-        );
+        check(&rotated, n - 1, circle_errors(&rotated, n), 1e-15);
     }
 }
 
@@ -180,13 +132,7 @@ fn circle_rules_have_degree_n_minus_1() {
     for rule in circle_rules().iter().chain(&generated) {
         let p = rule.meta().degree.expect("circle rules have a degree") as usize;
         assert_eq!(p + 1, rule.len(), "{}", rule.meta().name);
-        let (max, next) = check(
-            &rule.meta().name,
-            p,
-            &circle_errors(rule, p + 1),
-            false,
-            1e-15,
-        );
+        let (max, next) = check(rule, p, circle_errors(rule, p + 1), 1e-15);
         println!(
             "{:<28} points {:>5}  degree {p:>3}  max e_k {max:.2e}  e_p+1 {next:.2e}",
             rule.meta().name,

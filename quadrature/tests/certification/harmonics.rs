@@ -1,6 +1,7 @@
 //! The spherical harmonics used to certify degrees are checked against closed
 //! forms, against exact monomial moments, and by the addition theorem to l = 135.
 
+use mohr_quadrature::certificate::INEXACT;
 use mohr_quadrature::harmonics::{SphericalHarmonics, index, sphere_errors};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -160,13 +161,13 @@ fn harmonic_verdict_matches_monomials_at_low_degree() {
             .map(|e| (rule_moment(rule, e) - sphere_moment(e)).abs())
             .fold(0.0, f64::max);
         assert!(
-            worst > 1e-6,
+            worst > INEXACT,
             "{}: no monomial of degree {} or {} is wrong",
             rule.meta().name,
             p + 1,
             p + 2
         );
         let e = sphere_errors(rule, p as usize + 1);
-        assert!(e[p as usize + 1] > 1e-6, "{}", rule.meta().name);
+        assert!(e[p as usize + 1] > INEXACT, "{}", rule.meta().name);
     }
 }

@@ -82,13 +82,21 @@ fn lookup_by_degree_picks_the_fewest_positive_points() {
 #[test]
 fn bad_names_give_typed_errors_that_say_what_to_do() {
     let unknown = sphere("lebedv:17").expect_err("typo");
-    let QuadratureError::UnknownFamily { ref valid, .. } = unknown else {
+    let QuadratureError::UnknownFamily {
+        ref valid,
+        ref family,
+        sphere: 2,
+        example,
+        ..
+    } = unknown
+    else {
         panic!("{unknown:?}")
     };
+    assert_eq!((family.as_str(), example), ("lebedv", "lebedev:17"));
     for family in ["lebedev", "fibonacci", "montecarlo"] {
         assert!(valid.contains(family), "{valid}");
     }
-    assert!(unknown.to_string().contains("lebedev:17"), "{unknown}");
+    assert!(unknown.to_string().contains(example), "{unknown}");
     let msg = sphere("lebedev:18")
         .expect_err("no such degree")
         .to_string();
