@@ -7,9 +7,9 @@
 //!
 //! - [`quadrature`] (mohr-quadrature): certified rules on the circle and the sphere;
 //! - [`core`] (mohr-core): tensors, fabric, granular and microplane models;
-//! - [`verify`] (mohr-verify): the exact layer and the paper's identities;
+//! - [`verify`] (mohr-verify): the exact layer, the paper's identities and
+//!   its §4.3 example ([`verify::example43`]);
 //! - [`report`]: the report that regenerates the paper's tables and figures;
-//! - [`study`]: directional studies of driven paths, the §4.3 example;
 //! - [`cli`]: argument parsing and printing for the binary.
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
@@ -20,7 +20,6 @@ pub use mohr_verify as verify;
 
 pub mod cli;
 pub mod report;
-pub mod study;
 
 /// Writes `contents` to `target` through a temporary file beside it that is
 /// renamed over it, so that `target` is either the old file or the whole new

@@ -3,9 +3,8 @@
 //! planes in tension is counted, and the reason (the named directions are
 //! principal tension directions, where the tangential strain vanishes).
 
-use mohr::study::{
-    ANGLE_TOLERANCE, Example43, FINE_RULE, LOAD_AXIS, Measure, POISSON, Problem, angle_to_axis,
-};
+use mohr::core::driver::{Measure, angle_to_axis};
+use mohr::verify::example43::{ANGLE_TOLERANCE, Example43, FINE_RULE, LOAD_AXIS, POISSON, Problem};
 use std::sync::OnceLock;
 
 fn example() -> &'static Example43 {
@@ -87,13 +86,13 @@ fn the_named_directions_carry_no_tangential_strain_so_they_cannot_slide() {
             Problem::UniaxialCompression => [0.0, 1.0, 0.0],
             Problem::SimpleShear => [s, s, 0.0],
         };
-        let (e_n, e_t) = c.strain_split(&n);
+        let (e_n, e_t) = c.history.strain_split(&n);
         let i = c
             .distribution
             .find(&n)
             .expect("the direction is a rule point");
-        let strain = c.final_strain();
-        let scale = strain.iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
+        let strain = c.history.final_strain();
+        let scale = strain.iter().fold(0.0f64, |a, x| a.max(x.abs()));
         // Tension, no tangential strain, hence no sliding and an opening of ε_N.
         assert!(
             e_n > 0.0 && e_t <= 1e-14 * scale,

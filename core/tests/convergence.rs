@@ -15,53 +15,26 @@
 //! The seeds are fixed, so the run is deterministic; the band is what the
 //! math allows, not a fit to this run.
 
-use mohr_core::granular::MonteCarlo;
-use mohr_core::granular::{ContactStiffness, Radii, RandomIsotropic};
+use mohr_core::granular::{ContactStiffness, ConvergenceStudy, MonteCarlo, Radii};
 use mohr_core::mandel::{Dim, MandelDim};
 
 const SIZES: [usize; 4] = [100, 1_000, 10_000, 100_000];
 const SEEDS: u64 = 16;
 
-fn slope<const D: usize, const M: usize>(radii: Radii) -> (f64, f64, Vec<f64>)
-where
-    Dim<D>: MandelDim<M> + MonteCarlo<D>,
-{
-    let k = ContactStiffness { k_n: 1.0, k_t: 0.3 };
-    let (mut xs, mut ys) = (Vec::new(), Vec::new());
-    for n in SIZES {
-        let mut ms = 0.0;
-        for seed in 0..SEEDS {
-            let spec = RandomIsotropic {
-                contacts: n,
-                radii,
-                stiffness: k,
-                volume: n as f64,
-                seed: 1000 * seed + n as u64,
-            };
-            let discrete = spec
-                .generate::<D>()
-                .expect("valid")
-                .voigt_tensor::<M>()
-                .expect("k");
-            let limit = spec.limit().expect("valid").tensor::<D, M>(&k);
-            ms += ((discrete - limit).norm() / limit.norm()).powi(2);
-        }
-        xs.push((n as f64).ln());
-        ys.push(0.5 * (ms / SEEDS as f64).ln());
-    }
-    let mx = xs.iter().sum::<f64>() / xs.len() as f64;
-    let my = ys.iter().sum::<f64>() / ys.len() as f64;
-    let sxx: f64 = xs.iter().map(|x| (x - mx).powi(2)).sum();
-    let sxy: f64 = xs.iter().zip(&ys).map(|(x, y)| (x - mx) * (y - my)).sum();
-    let band = 4.0 / (2.0 * SEEDS as f64 * sxx).sqrt();
-    (sxy / sxx, band, ys.iter().map(|y| y.exp()).collect())
-}
-
 fn check<const D: usize, const M: usize>(radii: Radii)
 where
     Dim<D>: MandelDim<M> + MonteCarlo<D>,
 {
-    let (s, band, errors) = slope::<D, M>(radii);
+    let study = ConvergenceStudy {
+        sizes: SIZES.to_vec(),
+        seeds: SEEDS,
+        seed_stride: 1000,
+        radii,
+        stiffness: ContactStiffness { k_n: 1.0, k_t: 0.3 },
+    };
+    let c = study.run::<D, M>().expect("valid");
+    let (s, band) = (c.slope, 4.0 / (2.0 * SEEDS as f64 * c.sxx).sqrt());
+    let errors: Vec<f64> = c.points.iter().map(|p| p.1).collect();
     println!(
         "D = {D}, {radii:?}: RMS errors {errors:.3?} at N = {SIZES:?}; slope {s:.4} (band ±{band:.3})"
     );

@@ -7,12 +7,12 @@ use super::plot::{Axes, Series, line_plot};
 use super::{Figure, Report, ReportError, Section};
 use mohr_core::fabric::rule_points;
 use mohr_core::granular::{
-    Assembly, ContactStiffness, MonteCarlo, Packing, Radii, RandomIsotropic,
+    Assembly, ContactStiffness, ConvergenceStudy, MonteCarlo, Packing, Radii,
 };
 use mohr_core::microplane::elastic::homogenize;
 use mohr_core::{Dim, Isotropic, MandelDim, NormalTangential};
 use mohr_quadrature::{Rule, circle_rules, sphere_rules};
-use mohr_verify::table1_markdown::table1_markdown_dim;
+use mohr_verify::markdown::table1_markdown_dim;
 use mohr_verify::{fig4_rows, table1_markdown};
 use std::fmt::Write as _;
 
@@ -58,42 +58,20 @@ fn fig4() -> Result<String, ReportError> {
 }
 
 /// RMS over the seeds of $\|\mathcal C_N - \mathcal C_\infty\|/\|\mathcal C_\infty\|$ per size, and the
-/// least-squares slope of its logarithm against $\ln N$.
+/// least-squares slope of its logarithm against $\ln N$ ([`ConvergenceStudy`]).
 fn convergence<const D: usize, const M: usize>() -> Result<(Vec<(f64, f64)>, f64), ReportError>
 where
     Dim<D>: MandelDim<M> + MonteCarlo<D>,
 {
-    let k = ContactStiffness { k_n: 1.0, k_t: 0.3 };
-    let mut points = Vec::new();
-    for n in SIZES {
-        let mut ms = 0.0;
-        for seed in 0..SEEDS {
-            let spec = RandomIsotropic {
-                contacts: n,
-                radii: Radii::Equal(0.5),
-                stiffness: k,
-                volume: n as f64,
-                seed: 7919 * seed + n as u64,
-            };
-            let discrete = spec
-                .generate::<D>()
-                .map_err(fail)?
-                .voigt_tensor::<M>()
-                .ok_or_else(|| fail("a random contact without stiffness"))?;
-            let limit = spec.limit().map_err(fail)?.tensor::<D, M>(&k);
-            ms += ((discrete - limit).norm() / limit.norm()).powi(2);
-        }
-        points.push((n as f64, (ms / SEEDS as f64).sqrt()));
-    }
-    let (xs, ys): (Vec<f64>, Vec<f64>) = points.iter().map(|(n, e)| (n.ln(), e.ln())).unzip();
-    let (mx, my) = (mean(&xs), mean(&ys));
-    let sxx: f64 = xs.iter().map(|x| (x - mx).powi(2)).sum();
-    let sxy: f64 = xs.iter().zip(&ys).map(|(x, y)| (x - mx) * (y - my)).sum();
-    Ok((points, sxy / sxx))
-}
-
-fn mean(v: &[f64]) -> f64 {
-    v.iter().sum::<f64>() / v.len() as f64
+    let study = ConvergenceStudy {
+        sizes: SIZES.to_vec(),
+        seeds: SEEDS,
+        seed_stride: 7919,
+        radii: Radii::Equal(0.5),
+        stiffness: ContactStiffness { k_n: 1.0, k_t: 0.3 },
+    };
+    let c = study.run::<D, M>().map_err(fail)?;
+    Ok((c.points, c.slope))
 }
 
 /// The relative (Frobenius) difference between the Voigt tensor (eq. 16) of an

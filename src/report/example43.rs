@@ -1,15 +1,16 @@
 //! Report section: the elasto-plastic example of §4.3 (Figs. 9–11) —
 //! stress–strain curves and the distribution over the directions of the
 //! sliding multiplier γ and of the opening g, with the paper's statements
-//! checked on the run (the computation is [`crate::study`]).
+//! checked on the run (the computation is [`mohr_verify::example43`], the
+//! post-processing of the paths [`mohr_core::driver::Distribution`]).
 
 use super::plot::{Axes, Series, ValuedHemisphere, hemisphere_values_plot, line_plot, polar_plot};
 use super::{Figure, Report, ReportError, Section};
-use crate::study::{
-    ANGLE_TOLERANCE, AXIAL_STRAIN, Case, Example43, FINE_RULE, FRICTION, GROWTH_MARGIN, Measure,
-    POISSON, Problem, RULE, SHEAR_STRAIN, STEPS, YOUNG,
+use mohr_core::driver::{Measure, from_mandel};
+use mohr_verify::example43::{
+    ANGLE_TOLERANCE, AXIAL_STRAIN, Case, Example43, FINE_RULE, FRICTION, GROWTH_MARGIN, POISSON,
+    Problem, RULE, SHEAR_STRAIN, STEPS, YOUNG,
 };
-use mohr_core::driver::from_mandel;
 use std::fmt::Write as _;
 
 fn fail(reason: impl ToString) -> ReportError {
@@ -236,7 +237,7 @@ fn principal(ex: &Example43, body: &mut String) {
             Problem::UniaxialCompression => ([0.0, 1.0, 0.0], "e2"),
             Problem::SimpleShear => ([s, s, 0.0], "(e1+e2)/√2"),
         };
-        let (e_n, e_t) = c.strain_split(&n);
+        let (e_n, e_t) = c.history.strain_split(&n);
         let (g, o) = c.distribution.find(&n).map_or((f64::NAN, f64::NAN), |i| {
             (c.distribution.gamma[i], c.distribution.opening[i])
         });
@@ -310,7 +311,7 @@ fn rule_check(ex: &Example43, body: &mut String) -> Result<(), ReportError> {
 fn summary(ex: &Example43, body: &mut String) {
     body.push_str("\nIn short (from the table above):\n\n");
     for problem in Problem::ALL {
-        let list = |pick: &dyn Fn(&crate::study::Verdict) -> bool, want: bool| {
+        let list = |pick: &dyn Fn(&mohr_verify::example43::Verdict) -> bool, want: bool| {
             let names: Vec<&str> = Measure::ALL
                 .iter()
                 .filter(|&&m| pick(&ex.verdict(problem, m)) == want)

@@ -7,7 +7,7 @@ use std::fmt;
 use num_rational::BigRational;
 use num_traits::Zero;
 
-use crate::FabricError;
+use crate::ExactError;
 use crate::fabric::{fabric_tensor, mean_nn, mean_tt};
 use crate::tensor::{ExactTensor, identity_sym, identity_vol, unit};
 
@@ -51,18 +51,18 @@ pub struct IsotropicProjection {
 /// whose determinant $D(D+1)/2 - 1 = (D-1)(D+2)/2$ vanishes only for $D = 1$.
 ///
 /// # Errors
-/// [`FabricError::WrongOrder`] unless `x` has order 4; [`FabricError::UnsupportedDim`]
+/// [`ExactError::WrongOrder`] unless `x` has order 4; [`ExactError::UnsupportedDim`]
 /// for $D < 2$ (there $\mathcal I^{vol} = \mathcal I$).
-pub fn project_isotropic(x: &ExactTensor) -> Result<IsotropicProjection, FabricError> {
+pub fn project_isotropic(x: &ExactTensor) -> Result<IsotropicProjection, ExactError> {
     if x.order() != 4 {
-        return Err(FabricError::WrongOrder {
+        return Err(ExactError::WrongOrder {
             expected: 4,
             found: x.order(),
         });
     }
     let dim = x.dim();
     if dim < 2 {
-        return Err(FabricError::UnsupportedDim {
+        return Err(ExactError::UnsupportedDim {
             dim,
             allowed: "at least 2 (in D = 1, I_vol = I)",
         });
@@ -210,10 +210,10 @@ impl fmt::Display for FabricCoefficients {
 /// (not typed in) with their derivation status.
 ///
 /// # Errors
-/// [`FabricError::UnsupportedDim`] for any other `dim`, naming the allowed values.
-pub fn fabric_coefficients(dim: usize) -> Result<FabricCoefficients, FabricError> {
+/// [`ExactError::UnsupportedDim`] for any other `dim`, naming the allowed values.
+pub fn fabric_coefficients(dim: usize) -> Result<FabricCoefficients, ExactError> {
     if !SUPPORTED_DIMS.contains(&dim) {
-        return Err(FabricError::UnsupportedDim {
+        return Err(ExactError::UnsupportedDim {
             dim,
             allowed: "2 or 3",
         });
@@ -225,10 +225,10 @@ pub fn fabric_coefficients(dim: usize) -> Result<FabricCoefficients, FabricError
 /// identities, beyond the dimensions of the tensor core.
 ///
 /// # Errors
-/// [`FabricError::UnsupportedDim`] for `dim` outside `2..=MAX_ANY_DIM`.
-pub fn fabric_coefficients_any_dim(dim: usize) -> Result<FabricCoefficients, FabricError> {
+/// [`ExactError::UnsupportedDim`] for `dim` outside `2..=MAX_ANY_DIM`.
+pub fn fabric_coefficients_any_dim(dim: usize) -> Result<FabricCoefficients, ExactError> {
     if !(2..=MAX_ANY_DIM).contains(&dim) {
-        return Err(FabricError::UnsupportedDim {
+        return Err(ExactError::UnsupportedDim {
             dim,
             allowed: "2 to 8",
         });
@@ -238,7 +238,7 @@ pub fn fabric_coefficients_any_dim(dim: usize) -> Result<FabricCoefficients, Fab
 
 const ISO: &[&str] = &["I_vol", "I"];
 
-fn derive(dim: usize) -> Result<FabricCoefficients, FabricError> {
+fn derive(dim: usize) -> Result<FabricCoefficients, ExactError> {
     let d = BigRational::from_integer(dim.into());
     let d2 = &d + BigRational::from_integer(2.into());
 
@@ -302,7 +302,7 @@ fn iso_check(
     mean: &ExactTensor,
     d: &BigRational,
     target: &[BigRational; 2],
-) -> Result<(IsotropicPair, DerivationCheck), FabricError> {
+) -> Result<(IsotropicPair, DerivationCheck), ExactError> {
     let projection = project_isotropic(&mean.map(|x| x * d))?;
     let pair = projection.coefficients;
     let check = DerivationCheck::new(
@@ -368,7 +368,7 @@ mod tests {
             let err = fabric_coefficients(dim).unwrap_err();
             assert_eq!(
                 err,
-                FabricError::UnsupportedDim {
+                ExactError::UnsupportedDim {
                     dim,
                     allowed: "2 or 3"
                 }
@@ -407,14 +407,14 @@ mod tests {
         assert!(q.residual.is_zero());
         assert!(matches!(
             project_isotropic(&fabric_tensor(3, 2).unwrap()),
-            Err(FabricError::WrongOrder {
+            Err(ExactError::WrongOrder {
                 expected: 4,
                 found: 2
             })
         ));
         assert!(matches!(
             project_isotropic(&fabric_tensor(1, 4).unwrap()),
-            Err(FabricError::UnsupportedDim { dim: 1, .. })
+            Err(ExactError::UnsupportedDim { dim: 1, .. })
         ));
     }
 

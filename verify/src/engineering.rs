@@ -14,7 +14,7 @@
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
 
-use crate::FabricError;
+use crate::ExactError;
 use crate::decimal::Extended;
 use crate::ratio::Ratio;
 use crate::symbolic::{LinearForm, Monomial, Symbol, content, latex_rational};
@@ -27,13 +27,13 @@ fn int(k: i64) -> BigRational {
 /// for $D = 3$); see the module doc for the $D$-dimensional formulas.
 ///
 /// # Errors
-/// [`FabricError::MixedPrefactors`] if `lambda` and `mu` have different prefactors;
-/// [`FabricError::DivisionByZero`] if $(D-1)\lambda + 2\mu$ is the zero form.
+/// [`ExactError::MixedPrefactors`] if `lambda` and `mu` have different prefactors;
+/// [`ExactError::DivisionByZero`] if $(D-1)\lambda + 2\mu$ is the zero form.
 pub fn engineering_constants(
     dim: usize,
     lambda: &LinearForm,
     mu: &LinearForm,
-) -> Result<(Ratio, Ratio), FabricError> {
+) -> Result<(Ratio, Ratio), ExactError> {
     let d = int(dim as i64);
     let one = Monomial::one();
     let lateral = lambda
@@ -52,16 +52,16 @@ pub fn engineering_constants(
 /// $\lambda = \frac{E\nu}{(1+\nu)(1-(D-1)\nu)}$, $\mu = \frac{E}{2(1+\nu)}$.
 ///
 /// # Errors
-/// [`FabricError::OutOfRange`] unless $-1 < \nu < 1/(D-1)$, where both are finite;
-/// [`FabricError::UnsupportedDim`] for $D < 2$.
+/// [`ExactError::OutOfRange`] unless $-1 < \nu < 1/(D-1)$, where both are finite;
+/// [`ExactError::UnsupportedDim`] for $D < 2$.
 pub fn lame_from_engineering(
     dim: usize,
     e: &BigRational,
     nu: &BigRational,
-) -> Result<(BigRational, BigRational), FabricError> {
+) -> Result<(BigRational, BigRational), ExactError> {
     let upper = upper_nu(dim)?;
     if *nu <= int(-1) || *nu >= upper {
-        return Err(FabricError::OutOfRange {
+        return Err(ExactError::OutOfRange {
             name: "ν",
             value: nu.to_string(),
             allowed: "-1 < ν < 1/(D-1) (1/2 for D = 3, 1 for D = 2), where λ and μ are finite",
@@ -73,9 +73,9 @@ pub fn lame_from_engineering(
 }
 
 /// $1/(D-1)$, the upper end of the admissible $\nu$.
-fn upper_nu(dim: usize) -> Result<BigRational, FabricError> {
+fn upper_nu(dim: usize) -> Result<BigRational, ExactError> {
     if dim < 2 {
-        return Err(FabricError::UnsupportedDim {
+        return Err(ExactError::UnsupportedDim {
             dim,
             allowed: "at least 2",
         });
@@ -105,15 +105,15 @@ impl PerE {
     /// and cancelling a common root exactly.
     ///
     /// # Errors
-    /// [`FabricError::UnsupportedDim`] for $D < 2$; [`FabricError::OutOfRange`] naming the
+    /// [`ExactError::UnsupportedDim`] for $D < 2$; [`ExactError::OutOfRange`] naming the
     /// variable if `form` has one other than $\mu$, $\lambda$.
-    pub fn of(dim: usize, form: &LinearForm) -> Result<Self, FabricError> {
+    pub fn of(dim: usize, form: &LinearForm) -> Result<Self, ExactError> {
         let upper = upper_nu(dim)?;
         if let Some(other) = form
             .variables()
             .find(|s| *s != Symbol::MU && *s != Symbol::LAMBDA)
         {
-            return Err(FabricError::OutOfRange {
+            return Err(ExactError::OutOfRange {
                 name: "variable",
                 value: other.plain.into(),
                 allowed: "μ and λ",
@@ -163,17 +163,17 @@ impl PerE {
     /// there: common roots are cancelled). Requires the prefactor to be 1.
     ///
     /// # Errors
-    /// [`FabricError::OutOfRange`] for `nu` outside $[-1, 1/(D-1)]$; [`FabricError::Unbound`]
+    /// [`ExactError::OutOfRange`] for `nu` outside $[-1, 1/(D-1)]$; [`ExactError::Unbound`]
     /// if the prefactor is symbolic (e.g. $V/(Nr^2)$ of eq. 25).
-    pub fn eval(&self, nu: &BigRational) -> Result<Extended, FabricError> {
+    pub fn eval(&self, nu: &BigRational) -> Result<Extended, ExactError> {
         let upper = upper_nu(self.dim)?;
         if !self.scale.is_one() {
-            return Err(FabricError::Unbound {
+            return Err(ExactError::Unbound {
                 symbol: "the symbolic prefactor (divide it out before evaluating)",
             });
         }
         if *nu < int(-1) || *nu > upper {
-            return Err(FabricError::OutOfRange {
+            return Err(ExactError::OutOfRange {
                 name: "ν",
                 value: nu.to_string(),
                 allowed: "-1 ≤ ν ≤ 1/(D-1)",
@@ -354,16 +354,16 @@ mod tests {
         assert_eq!(me.eval(&r(1, 1)).unwrap(), Extended::Finite(r(1, 4)));
         assert!(matches!(
             cv.eval(&r(3, 5)),
-            Err(FabricError::OutOfRange { .. })
+            Err(ExactError::OutOfRange { .. })
         ));
         assert!(matches!(
             cv.eval(&r(-11, 10)),
-            Err(FabricError::OutOfRange { .. })
+            Err(ExactError::OutOfRange { .. })
         ));
         let scaled = PerE::of(3, &l.scaled(&r(1, 1), &Monomial::new([(Symbol::V, 1)]))).unwrap();
         assert!(matches!(
             scaled.eval(&r(0, 1)),
-            Err(FabricError::Unbound { .. })
+            Err(ExactError::Unbound { .. })
         ));
         assert!(PerE::of(3, &LinearForm::var(Symbol::C_N)).is_err());
     }

@@ -2,11 +2,12 @@
 
 use thiserror::Error;
 
-/// Why an exact or numeric fabric computation was refused.
+/// Why a computation of the exact layer (exact moments, fabric tensors,
+/// symbolic forms, Table 1, the V–D–T relations, the numeric fabric check) was refused.
 ///
 /// Every variant names the offending value, what is allowed, and the fix.
 #[derive(Debug, Clone, PartialEq, Eq, Error)]
-pub enum FabricError {
+pub enum ExactError {
     /// The dimension `D` of the sphere $S^{D-1}$ is outside what the caller supports.
     #[error(
         "dimension {dim} is not supported here: allowed values are {allowed}; choose one of them"

@@ -3,7 +3,7 @@
 //! expanding each entry into a polynomial in $\mathbf n$ and averaging it with
 //! the exact sphere moments.
 
-use crate::FabricError;
+use crate::ExactError;
 use crate::poly::Poly;
 use crate::tensor::{ExactTensor, FullTensor, identity_sym};
 
@@ -13,9 +13,9 @@ use crate::tensor::{ExactTensor, FullTensor, identity_sym};
 /// Odd orders are zero.
 ///
 /// # Errors
-/// [`FabricError::UnsupportedDim`] for $D = 0$ or $D > 2^{20}$; [`FabricError::TooLarge`] if
+/// [`ExactError::UnsupportedDim`] for $D = 0$ or $D > 2^{20}$; [`ExactError::TooLarge`] if
 /// $D^k$ exceeds [`MAX_ENTRIES`](crate::tensor::MAX_ENTRIES).
-pub fn fabric_tensor(dim: usize, order: usize) -> Result<ExactTensor, FabricError> {
+pub fn fabric_tensor(dim: usize, order: usize) -> Result<ExactTensor, ExactError> {
     check_dim(dim)?;
     let mut exps = vec![0_u32; dim];
     FullTensor::from_fn(dim, order, |idx| {
@@ -31,9 +31,9 @@ pub fn fabric_tensor(dim: usize, order: usize) -> Result<ExactTensor, FabricErro
 /// (eqs. 5, 7a): $\langle N_{ij}N_{kl}\rangle$.
 ///
 /// # Errors
-/// [`FabricError::UnsupportedDim`] for $D = 0$ or $D > 2^{20}$; [`FabricError::TooLarge`] if
+/// [`ExactError::UnsupportedDim`] for $D = 0$ or $D > 2^{20}$; [`ExactError::TooLarge`] if
 /// $D^4$ exceeds [`MAX_ENTRIES`](crate::tensor::MAX_ENTRIES).
-pub fn mean_nn(dim: usize) -> Result<ExactTensor, FabricError> {
+pub fn mean_nn(dim: usize) -> Result<ExactTensor, ExactError> {
     check_dim(dim)?;
     let n = normal_projection(dim)?;
     let nn = FullTensor::from_fn(dim, 4, |i| n.at(&[i[0], i[1]]) * n.at(&[i[2], i[3]]))?;
@@ -47,9 +47,9 @@ pub fn mean_nn(dim: usize) -> Result<ExactTensor, FabricError> {
 /// both expanded from $\mathcal I$ and $\mathbf n$, not typed in simplified.
 ///
 /// # Errors
-/// [`FabricError::UnsupportedDim`] for $D = 0$ or $D > 2^{20}$; [`FabricError::TooLarge`] if
+/// [`ExactError::UnsupportedDim`] for $D = 0$ or $D > 2^{20}$; [`ExactError::TooLarge`] if
 /// $D^4$ exceeds [`MAX_ENTRIES`](crate::tensor::MAX_ENTRIES).
-pub fn mean_tt(dim: usize) -> Result<ExactTensor, FabricError> {
+pub fn mean_tt(dim: usize) -> Result<ExactTensor, ExactError> {
     check_dim(dim)?;
     let t = tangential_projection(dim)?;
     let tt = tangential_transpose(dim)?;
@@ -62,9 +62,9 @@ pub fn mean_tt(dim: usize) -> Result<ExactTensor, FabricError> {
 }
 
 /// $1 \le D \le$ [`MAX_ENTRIES`](crate::tensor::MAX_ENTRIES) (the exponent array has $D$ slots).
-fn check_dim(dim: usize) -> Result<(), FabricError> {
+fn check_dim(dim: usize) -> Result<(), ExactError> {
     if dim == 0 || dim > crate::tensor::MAX_ENTRIES {
-        return Err(FabricError::UnsupportedDim {
+        return Err(ExactError::UnsupportedDim {
             dim,
             allowed: "1 to 1048576",
         });
@@ -77,7 +77,7 @@ fn components(dim: usize) -> Vec<Poly> {
 }
 
 /// $\mathbf N(\mathbf n) = \mathbf n\otimes\mathbf n$ (eq. 5) as polynomials in $\mathbf n$.
-pub(crate) fn normal_projection(dim: usize) -> Result<FullTensor<Poly>, FabricError> {
+pub(crate) fn normal_projection(dim: usize) -> Result<FullTensor<Poly>, ExactError> {
     let n = components(dim);
     FullTensor::from_fn(dim, 2, |i| &n[i[0]] * &n[i[1]])
 }
@@ -86,7 +86,7 @@ pub(crate) fn normal_projection(dim: usize) -> Result<FullTensor<Poly>, FabricEr
 /// $T_{ikl} = \sum_j n_j\,\mathcal I_{jikl} - n_i n_k n_l
 ///          = \tfrac12(n_k\delta_{il} + n_l\delta_{ik}) - n_i n_k n_l$,
 /// as polynomials in $\mathbf n$; the contraction with $\mathcal I$ is carried out, not typed in.
-pub(crate) fn tangential_projection(dim: usize) -> Result<FullTensor<Poly>, FabricError> {
+pub(crate) fn tangential_projection(dim: usize) -> Result<FullTensor<Poly>, ExactError> {
     contract_identity_minus_nnn(dim, |j, [i, k, l]| [j, i, k, l])
 }
 
@@ -95,7 +95,7 @@ pub(crate) fn tangential_projection(dim: usize) -> Result<FullTensor<Poly>, Fabr
 /// $T^T_{ijk} = \sum_l \mathcal I_{ijkl}\,n_l - n_i n_j n_k
 ///            = \tfrac12(\delta_{ik}n_j + \delta_{jk}n_i) - n_i n_j n_k$,
 /// as polynomials in $\mathbf n$. It equals $T_{kij}$ (tested).
-pub(crate) fn tangential_transpose(dim: usize) -> Result<FullTensor<Poly>, FabricError> {
+pub(crate) fn tangential_transpose(dim: usize) -> Result<FullTensor<Poly>, ExactError> {
     contract_identity_minus_nnn(dim, |l, [i, j, k]| [i, j, k, l])
 }
 
@@ -104,7 +104,7 @@ pub(crate) fn tangential_transpose(dim: usize) -> Result<FullTensor<Poly>, Fabri
 fn contract_identity_minus_nnn(
     dim: usize,
     slot: impl Fn(usize, [usize; 3]) -> [usize; 4],
-) -> Result<FullTensor<Poly>, FabricError> {
+) -> Result<FullTensor<Poly>, ExactError> {
     let n = components(dim);
     let id = identity_sym(dim)?;
     FullTensor::from_fn(dim, 3, |idx| {
@@ -224,12 +224,12 @@ mod tests {
     fn dimension_zero_is_refused() {
         assert!(matches!(
             fabric_tensor(0, 2),
-            Err(FabricError::UnsupportedDim { dim: 0, .. })
+            Err(ExactError::UnsupportedDim { dim: 0, .. })
         ));
         assert!(mean_nn(0).is_err());
         assert!(matches!(
             fabric_tensor(usize::MAX, 0),
-            Err(FabricError::UnsupportedDim { .. })
+            Err(ExactError::UnsupportedDim { .. })
         ));
         assert!(mean_tt(0).is_err());
     }

@@ -12,7 +12,7 @@ use std::fmt::Write as _;
 
 use num_rational::BigRational;
 
-use crate::FabricError;
+use crate::ExactError;
 use crate::decimal::{Extended, round_significant};
 use crate::table1::{Model, inverse_per_e, model_forms};
 
@@ -56,8 +56,8 @@ impl Fig4Row {
 /// over $E^*$ (eq. 25, tested).
 ///
 /// # Errors
-/// Only if the derivation itself fails (a defect, see [`FabricError::NotIsotropic`]).
-pub fn fig4_rows() -> Result<Vec<Fig4Row>, FabricError> {
+/// Only if the derivation itself fails (a defect, see [`ExactError::NotIsotropic`]).
+pub fn fig4_rows() -> Result<Vec<Fig4Row>, ExactError> {
     let forms = model_forms(Model::Microplane, 3)?;
     let [cn, ct] = inverse_per_e(&forms)?;
     (-20..=5_i64)

@@ -15,7 +15,8 @@
 //! | eqs. 16–22, 38–41: $\mathcal C$, $\lambda$, $\mu$ of both models as exact linear forms | [`table1::model_forms`] |
 //! | eqs. 24 vs 43: $k = \frac D4\frac{V}{Nr^2}C$ ($\frac34$ for $D = 3$, $\frac12$ for $D = 2$) | [`table1::mapping_factor`], [`table1::granular_mapped`] |
 //! | eqs. 23, 42: $E$, $\nu$; eqs. 24–25, 43–44: inverses | [`table1::model_engineering`], [`table1::inverse`], [`table1::inverse_per_e`] |
-//! | Table 1 as Markdown | [`table1_markdown::table1_markdown`] |
+//! | Table 1 as Markdown | [`markdown::table1_markdown`], [`Table1::derive`] |
+//! | §4.3, Figs. 9–11: the elasto-plastic example and the paper's statements on it | [`example43`] |
 //! | Fig. 4: $C_N/E$, $C_T/E$ over $\nu$ | [`fig4::fig4_rows`], [`fig4::fig4_csv`] |
 //! | V–D–T split (Bažant–Gambarova; Carol–Jirásek–Bažant 2001) | [`vdt::vdt_relations`], [`vdt::vdt_from_lame`] |
 //!
@@ -40,7 +41,7 @@
 //!     ([t.cos(), t.sin()], 0.125)
 //! });
 //! assert!(check_fabric(rule).max_deviation() < 1e-13);
-//! # Ok::<(), mohr_verify::FabricError>(())
+//! # Ok::<(), mohr_verify::ExactError>(())
 //! ```
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
@@ -49,15 +50,16 @@ pub mod coefficients;
 pub mod decimal;
 pub mod engineering;
 mod error;
+pub mod example43;
 pub mod fabric;
 pub mod fig4;
+pub mod markdown;
 pub mod moments;
 pub mod numeric;
 mod poly;
 pub mod ratio;
 pub mod symbolic;
 pub mod table1;
-pub mod table1_markdown;
 pub mod tensor;
 #[cfg(test)]
 mod test_util;
@@ -67,11 +69,12 @@ pub use coefficients::{
     DerivationCheck, FabricCoefficients, IsotropicPair, IsotropicProjection, fabric_coefficients,
     fabric_coefficients_any_dim, project_isotropic,
 };
-pub use error::FabricError;
+pub use error::ExactError;
+pub use example43::{Example43, Example43Error};
 pub use fabric::{fabric_tensor, mean_nn, mean_tt};
 pub use fig4::{Fig4Row, fig4_csv, fig4_rows};
+pub use markdown::{Table1, table1_markdown};
 pub use moments::sphere_moment;
 pub use numeric::{FabricCheck, MAX_CHECK_DIM, check_fabric, tangential_strain};
-pub use table1_markdown::{Table1, table1, table1_markdown};
 pub use tensor::{ExactTensor, FullTensor};
 pub use vdt::{VdtModuli, VdtRelations, vdt_from_lame, vdt_relations, vdt_to_lame};

@@ -5,7 +5,7 @@ use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Zero};
 
-use crate::FabricError;
+use crate::ExactError;
 
 /// The exact mean of a monomial over the unit sphere $S^{D-1}$, with
 /// $D$ = `exponents.len()`:
@@ -23,10 +23,10 @@ use crate::FabricError;
 /// $\Gamma(\tfrac{a+1}{2}) = (a-1)!!\,\sqrt\pi/2^{a/2}$ for even $a$.
 ///
 /// # Errors
-/// [`FabricError::UnsupportedDim`] if `exponents` is empty ($D = 0$ has no sphere).
-pub fn sphere_moment(exponents: &[u32]) -> Result<BigRational, FabricError> {
+/// [`ExactError::UnsupportedDim`] if `exponents` is empty ($D = 0$ has no sphere).
+pub fn sphere_moment(exponents: &[u32]) -> Result<BigRational, ExactError> {
     if exponents.is_empty() {
-        return Err(FabricError::UnsupportedDim {
+        return Err(ExactError::UnsupportedDim {
             dim: 0,
             allowed: "at least 1 (one exponent per component of n)",
         });
@@ -100,7 +100,7 @@ mod tests {
     fn an_empty_exponent_list_is_a_typed_error() {
         assert!(matches!(
             sphere_moment(&[]),
-            Err(FabricError::UnsupportedDim { dim: 0, .. })
+            Err(ExactError::UnsupportedDim { dim: 0, .. })
         ));
     }
 

@@ -5,7 +5,7 @@
 //! $\mathbf N$ and $\mathbf T$ are written here directly from their index
 //! formulas, independently of mohr-core, so that the two can be cross-checked.
 
-use crate::FabricError;
+use crate::ExactError;
 use crate::fabric::{fabric_tensor, mean_nn, mean_tt};
 use crate::tensor::ExactTensor;
 
@@ -102,7 +102,7 @@ pub fn tangential_strain<const D: usize>(n: &[f64; D], eps: &[[f64; D]; D]) -> [
 pub const MAX_CHECK_DIM: usize = 32;
 
 /// The exact tensor rounded to `f64`, or `len` NaNs if it could not be built.
-fn as_f64(exact: Result<ExactTensor, FabricError>, len: usize) -> Vec<f64> {
+fn as_f64(exact: Result<ExactTensor, ExactError>, len: usize) -> Vec<f64> {
     exact.map_or_else(|_| vec![f64::NAN; len], |t| t.to_f64())
 }
 
@@ -266,7 +266,7 @@ mod tests {
 
     #[test]
     fn an_exact_side_that_cannot_be_built_is_nan_not_a_pass() {
-        let err = FabricError::TooLarge {
+        let err = ExactError::TooLarge {
             dim: 40,
             order: 4,
             max: 0,

@@ -6,7 +6,7 @@ use std::fmt;
 use num_rational::BigRational;
 use num_traits::{One, Zero};
 
-use crate::FabricError;
+use crate::ExactError;
 use crate::symbolic::{LinearForm, Monomial, Symbol, latex_rational};
 
 /// A factored rational expression $c\,m\,\dfrac{\prod_i p_i}{\prod_j q_j}$ with rational
@@ -25,16 +25,16 @@ impl Ratio {
     /// $\prod$ `numerator` $/ \prod$ `denominator`, normalised.
     ///
     /// # Errors
-    /// [`FabricError::DivisionByZero`] if a denominator factor is the zero form.
-    pub fn new(numerator: &[LinearForm], denominator: &[LinearForm]) -> Result<Self, FabricError> {
+    /// [`ExactError::DivisionByZero`] if a denominator factor is the zero form.
+    pub fn new(numerator: &[LinearForm], denominator: &[LinearForm]) -> Result<Self, ExactError> {
         let mut coefficient = BigRational::one();
         let mut scale = Monomial::one();
-        let mut take = |forms: &[LinearForm], up: bool| -> Result<Vec<LinearForm>, FabricError> {
+        let mut take = |forms: &[LinearForm], up: bool| -> Result<Vec<LinearForm>, ExactError> {
             let mut out = Vec::new();
             for form in forms {
                 let (c, m, p) = form.primitive();
                 if c.is_zero() && !up {
-                    return Err(FabricError::DivisionByZero {
+                    return Err(ExactError::DivisionByZero {
                         symbol: "a zero denominator factor",
                     });
                 }
@@ -89,11 +89,11 @@ impl Ratio {
     /// The value at rational `values`.
     ///
     /// # Errors
-    /// As [`LinearForm::eval`]; [`FabricError::DivisionByZero`] if the denominator vanishes.
+    /// As [`LinearForm::eval`]; [`ExactError::DivisionByZero`] if the denominator vanishes.
     pub fn eval(
         &self,
         values: &dyn Fn(Symbol) -> Option<BigRational>,
-    ) -> Result<BigRational, FabricError> {
+    ) -> Result<BigRational, ExactError> {
         let mut x = &self.coefficient * self.scale.eval(values)?;
         for p in &self.numerator {
             x *= p.eval(values)?;
@@ -101,7 +101,7 @@ impl Ratio {
         for q in &self.denominator {
             let v = q.eval(values)?;
             if v.is_zero() {
-                return Err(FabricError::DivisionByZero {
+                return Err(ExactError::DivisionByZero {
                     symbol: "the denominator",
                 });
             }
@@ -117,7 +117,7 @@ impl Ratio {
     pub fn substitute(
         &self,
         subs: &dyn Fn(Symbol) -> Option<LinearForm>,
-    ) -> Result<Self, FabricError> {
+    ) -> Result<Self, ExactError> {
         let map = |fs: &[LinearForm]| {
             fs.iter()
                 .map(|f| f.substitute(subs))
@@ -218,7 +218,7 @@ mod tests {
             Ratio::new(std::slice::from_ref(&z), std::slice::from_ref(&x))
                 .unwrap()
                 .eval(&vals),
-            Err(FabricError::DivisionByZero {
+            Err(ExactError::DivisionByZero {
                 symbol: "the denominator"
             })
         );

@@ -13,7 +13,7 @@ use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
 
-use crate::FabricError;
+use crate::ExactError;
 
 /// A named quantity: a variable of a linear form ($k_N$, $C_T$, $\lambda$, …) or a
 /// factor of a prefactor ($N$, $r$, $V$). Symbols order by `rank`, which fixes
@@ -107,16 +107,16 @@ impl Monomial {
     /// The value at rational `values` of the symbols.
     ///
     /// # Errors
-    /// [`FabricError::Unbound`] if a symbol has no value; [`FabricError::DivisionByZero`]
+    /// [`ExactError::Unbound`] if a symbol has no value; [`ExactError::DivisionByZero`]
     /// if a symbol with a negative exponent is zero.
     pub fn eval(
         &self,
         values: &dyn Fn(Symbol) -> Option<BigRational>,
-    ) -> Result<BigRational, FabricError> {
+    ) -> Result<BigRational, ExactError> {
         self.0.iter().try_fold(BigRational::one(), |acc, (s, e)| {
-            let x = values(*s).ok_or(FabricError::Unbound { symbol: s.plain })?;
+            let x = values(*s).ok_or(ExactError::Unbound { symbol: s.plain })?;
             if *e < 0 && x.is_zero() {
-                return Err(FabricError::DivisionByZero { symbol: s.plain });
+                return Err(ExactError::DivisionByZero { symbol: s.plain });
             }
             Ok(acc * x.pow(*e))
         })
@@ -251,8 +251,8 @@ impl LinearForm {
     /// The sum of two forms.
     ///
     /// # Errors
-    /// [`FabricError::MixedPrefactors`] if both are nonzero with different prefactors.
-    pub fn checked_add(&self, other: &Self) -> Result<Self, FabricError> {
+    /// [`ExactError::MixedPrefactors`] if both are nonzero with different prefactors.
+    pub fn checked_add(&self, other: &Self) -> Result<Self, ExactError> {
         if self.is_zero() {
             return Ok(other.clone());
         }
@@ -260,7 +260,7 @@ impl LinearForm {
             return Ok(self.clone());
         }
         if self.scale != other.scale {
-            return Err(FabricError::MixedPrefactors {
+            return Err(ExactError::MixedPrefactors {
                 left: self.scale.to_string(),
                 right: other.scale.to_string(),
             });
@@ -276,11 +276,11 @@ impl LinearForm {
     /// a replacement stays).
     ///
     /// # Errors
-    /// [`FabricError::MixedPrefactors`] if the replaced terms end up with different prefactors.
+    /// [`ExactError::MixedPrefactors`] if the replaced terms end up with different prefactors.
     pub fn substitute(
         &self,
         subs: &dyn Fn(Symbol) -> Option<LinearForm>,
-    ) -> Result<Self, FabricError> {
+    ) -> Result<Self, ExactError> {
         self.coeffs
             .iter()
             .try_fold(Self::new(Monomial::one(), []), |acc, (s, c)| {
@@ -296,13 +296,13 @@ impl LinearForm {
     pub fn eval(
         &self,
         values: &dyn Fn(Symbol) -> Option<BigRational>,
-    ) -> Result<BigRational, FabricError> {
+    ) -> Result<BigRational, ExactError> {
         let sum = self
             .coeffs
             .iter()
             .try_fold(BigRational::zero(), |acc, (s, c)| {
-                let x = values(*s).ok_or(FabricError::Unbound { symbol: s.plain })?;
-                Ok::<_, FabricError>(acc + c * x)
+                let x = values(*s).ok_or(ExactError::Unbound { symbol: s.plain })?;
+                Ok::<_, ExactError>(acc + c * x)
             })?;
         if sum.is_zero() {
             return Ok(sum);
@@ -469,7 +469,7 @@ mod tests {
         assert_eq!(m.eval(&vals), Ok(r(1, 2)));
         assert_eq!(
             Monomial::new([(Symbol::K_N, 1)]).eval(&vals),
-            Err(FabricError::Unbound { symbol: "k_N" })
+            Err(ExactError::Unbound { symbol: "k_N" })
         );
         assert!(matches!(
             m.eval(&|s| if s == Symbol::V {
@@ -477,7 +477,7 @@ mod tests {
             } else {
                 Some(r(1, 1))
             }),
-            Err(FabricError::DivisionByZero { symbol: "V" })
+            Err(ExactError::DivisionByZero { symbol: "V" })
         ));
     }
 
@@ -494,7 +494,7 @@ mod tests {
             .unwrap();
         assert!(zero.is_zero() && zero.scale().is_one());
         let err = a.checked_add(&LinearForm::var(Symbol::K_N)).unwrap_err();
-        assert!(matches!(err, FabricError::MixedPrefactors { .. }), "{err}");
+        assert!(matches!(err, ExactError::MixedPrefactors { .. }), "{err}");
         // k_N -> 2 C_N / N cancels the prefactor of that term only: mixed.
         let subs = |s: Symbol| {
             (s == Symbol::K_N).then(|| LinearForm::var(Symbol::C_N).scaled(&r(2, 1), &m.inv()))

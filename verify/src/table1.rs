@@ -24,7 +24,7 @@ use crate::engineering::{PerE, engineering_constants};
 use crate::fabric::{mean_nn, mean_tt};
 use crate::ratio::Ratio;
 use crate::symbolic::{LinearForm, Monomial, Symbol};
-use crate::{FabricError, IsotropicPair, project_isotropic};
+use crate::{ExactError, IsotropicPair, project_isotropic};
 
 fn int(k: i64) -> BigRational {
     BigRational::from_integer(k.into())
@@ -86,8 +86,8 @@ pub fn microplane_weight(dim: usize) -> (BigRational, Monomial) {
 /// and [`project_isotropic`].
 ///
 /// # Errors
-/// [`FabricError::UnsupportedDim`] for $D < 2$ or $D^4$ too large for a full tensor.
-pub fn model_forms(model: Model, dim: usize) -> Result<ModelForms, FabricError> {
+/// [`ExactError::UnsupportedDim`] for $D < 2$ or $D^4$ too large for a full tensor.
+pub fn model_forms(model: Model, dim: usize) -> Result<ModelForms, ExactError> {
     let ((w, m), vars) = match model {
         Model::Granular => (granular_weight(), [Symbol::K_N, Symbol::K_T]),
         Model::Microplane => (microplane_weight(dim), [Symbol::C_N, Symbol::C_T]),
@@ -114,10 +114,10 @@ pub fn model_forms(model: Model, dim: usize) -> Result<ModelForms, FabricError> 
 }
 
 /// The coefficients of an exact tensor that must lie in the isotropic span.
-fn isotropic(x: &crate::ExactTensor) -> Result<IsotropicPair, FabricError> {
+fn isotropic(x: &crate::ExactTensor) -> Result<IsotropicPair, ExactError> {
     let p = project_isotropic(x)?;
     if !p.residual.is_zero() {
-        return Err(FabricError::NotIsotropic);
+        return Err(ExactError::NotIsotropic);
     }
     Ok(p.coefficients)
 }
@@ -128,8 +128,8 @@ fn isotropic(x: &crate::ExactTensor) -> Result<IsotropicPair, FabricError> {
 /// $D = 3$ (eqs. 24 vs 43), $\frac12\frac{V}{Nr^2}$ for $D = 2$, $\frac D4\frac{V}{Nr^2}$ in general.
 ///
 /// # Errors
-/// As [`model_forms`]; [`FabricError::NotIsotropic`] if no single factor maps every coefficient.
-pub fn mapping_factor(dim: usize) -> Result<(BigRational, Monomial), FabricError> {
+/// As [`model_forms`]; [`ExactError::NotIsotropic`] if no single factor maps every coefficient.
+pub fn mapping_factor(dim: usize) -> Result<(BigRational, Monomial), ExactError> {
     let g = model_forms(Model::Granular, dim)?;
     let c = model_forms(Model::Microplane, dim)?;
     let f = c.lambda.coefficient(Symbol::C_N) / g.lambda.coefficient(Symbol::K_N);
@@ -137,7 +137,7 @@ pub fn mapping_factor(dim: usize) -> Result<(BigRational, Monomial), FabricError
     for (gf, cf) in [(&g.lambda, &c.lambda), (&g.mu, &c.mu)] {
         for (k, cc) in [(Symbol::K_N, Symbol::C_N), (Symbol::K_T, Symbol::C_T)] {
             if gf.coefficient(k) * &f != cf.coefficient(cc) || gf.scale().mul(&m) != *cf.scale() {
-                return Err(FabricError::NotIsotropic);
+                return Err(ExactError::NotIsotropic);
             }
         }
     }
@@ -148,7 +148,7 @@ pub fn mapping_factor(dim: usize) -> Result<(BigRational, Monomial), FabricError
 ///
 /// # Errors
 /// As [`mapping_factor`].
-pub fn granular_mapped(dim: usize) -> Result<ModelForms, FabricError> {
+pub fn granular_mapped(dim: usize) -> Result<ModelForms, ExactError> {
     let g = model_forms(Model::Granular, dim)?;
     let (f, m) = mapping_factor(dim)?;
     let subs = |s: Symbol| {
@@ -176,12 +176,12 @@ pub fn granular_mapped(dim: usize) -> Result<ModelForms, FabricError> {
 /// $C_N = 2\mu + 3\lambda$, $C_T = 2\mu - 2\lambda$ and $k = \frac34\frac{V}{Nr^2}C$.
 ///
 /// # Errors
-/// [`FabricError::MixedPrefactors`] if $\lambda$, $\mu$ have different prefactors;
-/// [`FabricError::DivisionByZero`] if $M$ is singular.
-pub fn inverse(forms: &ModelForms) -> Result<[LinearForm; 2], FabricError> {
+/// [`ExactError::MixedPrefactors`] if $\lambda$, $\mu$ have different prefactors;
+/// [`ExactError::DivisionByZero`] if $M$ is singular.
+pub fn inverse(forms: &ModelForms) -> Result<[LinearForm; 2], ExactError> {
     let (l, u) = (&forms.lambda, &forms.mu);
     if l.scale() != u.scale() {
-        return Err(FabricError::MixedPrefactors {
+        return Err(ExactError::MixedPrefactors {
             left: l.scale().to_string(),
             right: u.scale().to_string(),
         });
@@ -195,7 +195,7 @@ pub fn inverse(forms: &ModelForms) -> Result<[LinearForm; 2], FabricError> {
     );
     let det = &a * &d - &b * &c;
     if det.is_zero() {
-        return Err(FabricError::DivisionByZero {
+        return Err(ExactError::DivisionByZero {
             symbol: "the determinant of (λ, μ) in the model's moduli",
         });
     }
@@ -214,7 +214,7 @@ pub fn inverse(forms: &ModelForms) -> Result<[LinearForm; 2], FabricError> {
 ///
 /// # Errors
 /// As [`engineering_constants`].
-pub fn model_engineering(forms: &ModelForms) -> Result<(Ratio, Ratio), FabricError> {
+pub fn model_engineering(forms: &ModelForms) -> Result<(Ratio, Ratio), ExactError> {
     engineering_constants(forms.dim, &forms.lambda, &forms.mu)
 }
 
@@ -225,7 +225,7 @@ pub fn model_engineering(forms: &ModelForms) -> Result<(Ratio, Ratio), FabricErr
 ///
 /// # Errors
 /// As [`model_engineering`], or if $\nu$ cannot be evaluated at an end.
-pub fn nu_range(forms: &ModelForms) -> Result<(BigRational, BigRational), FabricError> {
+pub fn nu_range(forms: &ModelForms) -> Result<(BigRational, BigRational), ExactError> {
     let (_, nu) = model_engineering(forms)?;
     let [x, y] = forms.vars;
     let at = |nx: i64, ny: i64| {
@@ -242,7 +242,7 @@ pub fn nu_range(forms: &ModelForms) -> Result<(BigRational, BigRational), Fabric
 ///
 /// # Errors
 /// As [`inverse`] and [`PerE::of`].
-pub fn inverse_per_e(forms: &ModelForms) -> Result<[PerE; 2], FabricError> {
+pub fn inverse_per_e(forms: &ModelForms) -> Result<[PerE; 2], ExactError> {
     let [n, t] = inverse(forms)?;
     Ok([PerE::of(forms.dim, &n)?, PerE::of(forms.dim, &t)?])
 }

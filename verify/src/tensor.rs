@@ -4,7 +4,7 @@
 use num_rational::BigRational;
 use num_traits::{One, ToPrimitive, Zero};
 
-use crate::FabricError;
+use crate::ExactError;
 
 /// The largest number of entries a [`FullTensor`] may have ($2^{20}$).
 pub const MAX_ENTRIES: usize = 1 << 20;
@@ -26,17 +26,17 @@ impl<T> FullTensor<T> {
     /// The tensor whose entry at each multi-index `idx` is `f(idx)`.
     ///
     /// # Errors
-    /// [`FabricError::TooLarge`] if $D^k$ exceeds [`MAX_ENTRIES`].
+    /// [`ExactError::TooLarge`] if $D^k$ exceeds [`MAX_ENTRIES`].
     pub fn from_fn(
         dim: usize,
         order: usize,
         mut f: impl FnMut(&[usize]) -> T,
-    ) -> Result<Self, FabricError> {
+    ) -> Result<Self, ExactError> {
         let len = u32::try_from(order)
             .ok()
             .and_then(|k| dim.checked_pow(k))
             .filter(|&n| n <= MAX_ENTRIES)
-            .ok_or(FabricError::TooLarge {
+            .ok_or(ExactError::TooLarge {
                 dim,
                 order,
                 max: MAX_ENTRIES,
@@ -139,8 +139,8 @@ pub fn delta(i: usize, j: usize) -> BigRational {
 /// The second-order unit tensor $\mathbf 1$, $1_{ij} = \delta_{ij}$ (eq. 6).
 ///
 /// # Errors
-/// [`FabricError::TooLarge`] if $D^2$ exceeds [`MAX_ENTRIES`].
-pub fn unit(dim: usize) -> Result<ExactTensor, FabricError> {
+/// [`ExactError::TooLarge`] if $D^2$ exceeds [`MAX_ENTRIES`].
+pub fn unit(dim: usize) -> Result<ExactTensor, ExactError> {
     FullTensor::from_fn(dim, 2, |i| delta(i[0], i[1]))
 }
 
@@ -148,8 +148,8 @@ pub fn unit(dim: usize) -> Result<ExactTensor, FabricError> {
 /// $\mathcal I_{ijkl} = \tfrac12(\delta_{ik}\delta_{jl} + \delta_{il}\delta_{jk})$.
 ///
 /// # Errors
-/// [`FabricError::TooLarge`] if $D^4$ exceeds [`MAX_ENTRIES`].
-pub fn identity_sym(dim: usize) -> Result<ExactTensor, FabricError> {
+/// [`ExactError::TooLarge`] if $D^4$ exceeds [`MAX_ENTRIES`].
+pub fn identity_sym(dim: usize) -> Result<ExactTensor, ExactError> {
     let half = BigRational::new(1.into(), 2.into());
     FullTensor::from_fn(dim, 4, |i| {
         (delta(i[0], i[2]) * delta(i[1], i[3]) + delta(i[0], i[3]) * delta(i[1], i[2])) * &half
@@ -160,11 +160,11 @@ pub fn identity_sym(dim: usize) -> Result<ExactTensor, FabricError> {
 /// $\mathcal I^{vol} = \tfrac1D\,\mathbf 1\otimes\mathbf 1$.
 ///
 /// # Errors
-/// [`FabricError::TooLarge`] if $D^4$ exceeds [`MAX_ENTRIES`], and
-/// [`FabricError::UnsupportedDim`] for $D = 0$.
-pub fn identity_vol(dim: usize) -> Result<ExactTensor, FabricError> {
+/// [`ExactError::TooLarge`] if $D^4$ exceeds [`MAX_ENTRIES`], and
+/// [`ExactError::UnsupportedDim`] for $D = 0$.
+pub fn identity_vol(dim: usize) -> Result<ExactTensor, ExactError> {
     if dim == 0 {
-        return Err(FabricError::UnsupportedDim {
+        return Err(ExactError::UnsupportedDim {
             dim,
             allowed: "at least 1",
         });
@@ -194,7 +194,7 @@ mod tests {
         assert_eq!(t.get(&[]), Some(&7));
         assert_eq!(
             FullTensor::from_fn(3, 13, |_| 0),
-            Err(FabricError::TooLarge {
+            Err(ExactError::TooLarge {
                 dim: 3,
                 order: 13,
                 max: MAX_ENTRIES

@@ -28,7 +28,7 @@ use crate::engineering::{PerE, signed_term};
 use crate::fabric::{fabric_tensor, mean_nn, mean_tt};
 use crate::symbolic::{LinearForm, Monomial, Symbol, content};
 use crate::tensor::{ExactTensor, FullTensor, unit};
-use crate::{FabricError, project_isotropic};
+use crate::{ExactError, project_isotropic};
 
 /// The exact V–D–T relations in dimension $D$ (see the module doc).
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -59,7 +59,7 @@ pub struct VdtModuli {
 }
 
 /// $D\langle\cdot\rangle$ of the three V–D–T tensors, projected onto $\mathcal I^{vol}, \mathcal I$.
-fn projections(dim: usize) -> Result<[(BigRational, BigRational); 3], FabricError> {
+fn projections(dim: usize) -> Result<[(BigRational, BigRational); 3], ExactError> {
     let d = BigRational::from_integer(dim.into());
     let v = unit(dim)?.map(|x| x / &d); // V = 1/D
     let mean_n = fabric_tensor(dim, 2)?; // <N>
@@ -80,21 +80,21 @@ fn projections(dim: usize) -> Result<[(BigRational, BigRational); 3], FabricErro
     for t in [vv, dd, mean_tt(dim)?] {
         let p = project_isotropic(&t.map(|x| x * &d))?;
         if !p.residual.is_zero() {
-            return Err(FabricError::NotIsotropic);
+            return Err(ExactError::NotIsotropic);
         }
         out.push((p.coefficients.vol, p.coefficients.sym));
     }
     let [a, b, c]: [(BigRational, BigRational); 3] =
-        out.try_into().map_err(|_| FabricError::NotIsotropic)?;
+        out.try_into().map_err(|_| ExactError::NotIsotropic)?;
     Ok([a, b, c])
 }
 
 /// Derives [`VdtRelations`] in dimension `dim`.
 ///
 /// # Errors
-/// [`FabricError::UnsupportedDim`] for $D < 2$; [`FabricError::NotIsotropic`] if the deviatoric
+/// [`ExactError::UnsupportedDim`] for $D < 2$; [`ExactError::NotIsotropic`] if the deviatoric
 /// and tangential terms were not proportional (a defect of the derivation).
-pub fn vdt_relations(dim: usize) -> Result<VdtRelations, FabricError> {
+pub fn vdt_relations(dim: usize) -> Result<VdtRelations, ExactError> {
     let vars = [Symbol::C_V, Symbol::C_D, Symbol::C_T];
     let p = projections(dim)?;
     let d = BigRational::from_integer(dim.into());
@@ -112,11 +112,11 @@ pub fn vdt_relations(dim: usize) -> Result<VdtRelations, FabricError> {
     // u_D λ - l_D μ eliminates C_D; it must eliminate C_T too.
     let (ud, ld) = (u(Symbol::C_D), l(Symbol::C_D));
     if &ud * l(Symbol::C_T) - &ld * u(Symbol::C_T) != BigRational::zero() {
-        return Err(FabricError::NotIsotropic);
+        return Err(ExactError::NotIsotropic);
     }
     let scale_v = &ud * l(Symbol::C_V) - &ld * u(Symbol::C_V);
     if scale_v.is_zero() {
-        return Err(FabricError::DivisionByZero {
+        return Err(ExactError::DivisionByZero {
             symbol: "the C_V coefficient",
         });
     }
@@ -145,19 +145,19 @@ pub fn vdt_relations(dim: usize) -> Result<VdtRelations, FabricError> {
 /// $C_V = 3\lambda + 2\mu$, $C_D = 10\mu/(2+3\eta)$, $C_T = \eta C_D$).
 ///
 /// # Errors
-/// As [`vdt_relations`]; [`FabricError::OutOfRange`] if $a + b\eta = 0$ ($\eta = -\tfrac23$
+/// As [`vdt_relations`]; [`ExactError::OutOfRange`] if $a + b\eta = 0$ ($\eta = -\tfrac23$
 /// for $D = 3$), where no $C_D$ exists.
 pub fn vdt_from_lame(
     dim: usize,
     lambda: &BigRational,
     mu: &BigRational,
     eta: &BigRational,
-) -> Result<VdtModuli, FabricError> {
+) -> Result<VdtModuli, ExactError> {
     let rel = vdt_relations(dim)?;
     let [a, b] = &rel.c_d_denominator;
     let den = a + b * eta;
     if den.is_zero() {
-        return Err(FabricError::OutOfRange {
+        return Err(ExactError::OutOfRange {
             name: "η = C_T/C_D",
             value: eta.to_string(),
             allowed: "η ≠ -a/b (η ≠ -2/3 for D = 3; η ≥ 0 keeps C_D, C_T ≥ 0)",
@@ -185,7 +185,7 @@ pub fn vdt_from_lame(
 pub fn vdt_to_lame(
     dim: usize,
     moduli: &VdtModuli,
-) -> Result<(BigRational, BigRational), FabricError> {
+) -> Result<(BigRational, BigRational), ExactError> {
     let rel = vdt_relations(dim)?;
     let values = |s: Symbol| match s {
         s if s == Symbol::C_V => Some(moduli.c_v.clone()),
@@ -202,7 +202,7 @@ impl VdtRelations {
     ///
     /// # Errors
     /// As [`PerE::of`].
-    pub fn per_e_latex(&self) -> Result<[String; 2], FabricError> {
+    pub fn per_e_latex(&self) -> Result<[String; 2], ExactError> {
         let cv = PerE::of(self.dim, &self.c_v)?.latex();
         let [a, b] = &self.c_d_denominator;
         let c = content(&[a.clone(), b.clone()]);
@@ -306,8 +306,10 @@ mod tests {
     #[test]
     fn singular_eta_is_a_typed_error() {
         let err = vdt_from_lame(3, &r(1, 1), &r(1, 1), &r(-2, 3)).unwrap_err();
-        assert!(matches!(err, FabricError::OutOfRange { .. }));
-        assert!(err.to_string().contains("-2/3"), "{err}");
+        let ExactError::OutOfRange { name, value, .. } = &err else {
+            panic!("{err:?}")
+        };
+        assert_eq!((*name, value.as_str()), ("η = C_T/C_D", "-2/3"), "{err}");
     }
 
     #[test]

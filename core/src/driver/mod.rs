@@ -18,10 +18,12 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+mod distribution;
 mod history;
 mod newton;
 mod path;
 
+pub use distribution::{Distribution, DistributionError, Measure, Peak, angle_to_axis};
 pub use history::{History, Record};
 pub use newton::{DriveError, Options, drive, drive_into, drive_observed};
 pub use path::{

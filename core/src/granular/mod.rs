@@ -12,5 +12,5 @@ pub mod voigt;
 pub use assembly::{Assembly, Cell, ForceStats, ForceStress};
 pub use contact::{Contact, GranularError, dem_to_mohr, normal_tangential_parts};
 pub use continuum::{ContactStiffness, Packing};
-pub use random::{MonteCarlo, Radii, RandomIsotropic};
+pub use random::{Convergence, ConvergenceStudy, MonteCarlo, Radii, RandomIsotropic};
 pub use voigt::Homogenized;

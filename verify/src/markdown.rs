@@ -3,7 +3,7 @@
 
 use num_rational::BigRational;
 
-use crate::FabricError;
+use crate::ExactError;
 use crate::engineering::PerE;
 use crate::ratio::Ratio;
 use crate::symbolic::{LinearForm, Monomial, latex_rational};
@@ -41,28 +41,30 @@ pub struct Table1 {
     pub microplane_per_e: [PerE; 2],
 }
 
-/// Derives [`Table1`] in dimension `dim` (2 or 3; eqs. 16–25 and 38–44).
-///
-/// # Errors
-/// As [`model_forms`] (e.g. [`FabricError::UnsupportedDim`] for $D < 2$).
-pub fn table1(dim: usize) -> Result<Table1, FabricError> {
-    let granular = model_forms(Model::Granular, dim)?;
-    let microplane = model_forms(Model::Microplane, dim)?;
-    let equivalent = granular_mapped(dim)? == microplane;
-    Ok(Table1 {
-        dim,
-        factor: mapping_factor(dim)?,
-        equivalent,
-        granular_inverse: inverse(&granular)?,
-        microplane_inverse: inverse(&microplane)?,
-        granular_engineering: model_engineering(&granular)?,
-        microplane_engineering: model_engineering(&microplane)?,
-        nu_range: nu_range(&microplane)?,
-        granular_per_e: inverse_per_e(&granular)?,
-        microplane_per_e: inverse_per_e(&microplane)?,
-        granular,
-        microplane,
-    })
+impl Table1 {
+    /// Derives [`Table1`] in dimension `dim` (2 or 3; eqs. 16–25 and 38–44).
+    ///
+    /// # Errors
+    /// As [`model_forms`] (e.g. [`ExactError::UnsupportedDim`] for $D < 2$).
+    pub fn derive(dim: usize) -> Result<Self, ExactError> {
+        let granular = model_forms(Model::Granular, dim)?;
+        let microplane = model_forms(Model::Microplane, dim)?;
+        let equivalent = granular_mapped(dim)? == microplane;
+        Ok(Table1 {
+            dim,
+            factor: mapping_factor(dim)?,
+            equivalent,
+            granular_inverse: inverse(&granular)?,
+            microplane_inverse: inverse(&microplane)?,
+            granular_engineering: model_engineering(&granular)?,
+            microplane_engineering: model_engineering(&microplane)?,
+            nu_range: nu_range(&microplane)?,
+            granular_per_e: inverse_per_e(&granular)?,
+            microplane_per_e: inverse_per_e(&microplane)?,
+            granular,
+            microplane,
+        })
+    }
 }
 
 /// Table 1 for spheres ($D = 3$) as Markdown with KaTeX: the columns granular assembly
@@ -76,7 +78,7 @@ pub fn table1_markdown() -> String {
 /// [`table1_markdown`] in dimension `dim`; for a dimension that cannot be derived,
 /// a one-line Markdown note naming the error instead of a table.
 pub fn table1_markdown_dim(dim: usize) -> String {
-    match table1(dim) {
+    match Table1::derive(dim) {
         Ok(t) => t.to_markdown(),
         Err(e) => format!("Table 1 could not be derived for D = {dim}: {e}\n"),
     }
@@ -238,8 +240,8 @@ mod tests {
         ] {
             assert!(md.contains(&format!("| {row}")), "{row} missing:\n{md}");
         }
-        assert!(table1(3).unwrap().equivalent);
-        assert!(table1(2).unwrap().equivalent);
+        assert!(Table1::derive(3).unwrap().equivalent);
+        assert!(Table1::derive(2).unwrap().equivalent);
         assert!(table1_markdown_dim(1).starts_with("Table 1 could not be derived for D = 1"));
     }
 
