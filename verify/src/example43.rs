@@ -245,3 +245,32 @@ impl Example43 {
         v
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bad_inputs_are_typed_errors() {
+        // ν = 0.3 is outside the N–T range −1 ≤ ν ≤ 1/4 (eq. 42).
+        assert!(
+            matches!(law(0.3), Err(Example43Error::Split(_))),
+            "{:?}",
+            law(0.3).err()
+        );
+        // A Monte Carlo rule is not antipodal: no direction set to run on.
+        let rule = registry::sphere("montecarlo:10:seed=1").expect("valid name");
+        let err = run(Problem::SimpleShear, 0.2, &rule).expect_err("not antipodal");
+        assert!(
+            matches!(
+                err,
+                Example43Error::Rule(QuadratureError::NotAntipodal { points: 10, .. })
+            ),
+            "{err:?}"
+        );
+        assert!(matches!(
+            Example43::run_on("lebedev:18"),
+            Err(Example43Error::Rule(QuadratureError::BadName { .. }))
+        ));
+    }
+}

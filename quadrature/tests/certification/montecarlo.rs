@@ -75,7 +75,7 @@ fn fourth_moment_error_falls_as_inverse_sqrt_n() {
         let m = (0..SEEDS)
             .map(|seed| {
                 squared_error(
-                    &sphere(&format!("montecarlo:{n}:seed={seed}")).expect("valid name"),
+                    &Rule::<3>::monte_carlo(n, seed).expect("valid size"),
                     &comps,
                 )
             })
