@@ -3,7 +3,7 @@
 mod common;
 use common::mohr;
 
-use mohr::study::{Problem, run};
+use mohr::verify::example43::{Problem, run};
 use std::fs;
 use std::path::{Path, PathBuf};
 

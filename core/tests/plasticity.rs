@@ -16,19 +16,20 @@ use mohr_core::plasticity::kernel::return_map;
 use mohr_core::plasticity::{
     Branch, ContactGroup, Dispatch, Flow, Law, Model, Model2, Model3, State,
 };
-use mohr_core::{Isotropic, NormalTangential, Tensor2, Vector};
+use mohr_core::{Material, NormalTangential, Tensor2, Vector};
 
 const E: f64 = 30000.0;
 
 fn moduli(nu: f64) -> NormalTangential {
-    NormalTangential::from_isotropic(&Isotropic::from_young_poisson(E, nu).unwrap()).unwrap()
+    Material::new(E, nu, 30.0).moduli().unwrap()
 }
 
 fn law(flow: Flow, y: f64, h: f64) -> Law {
-    let c = moduli(0.2);
-    Law::new(c.c_n, c.c_t, 30.0, y, flow)
-        .unwrap()
+    Material::new(E, 0.2, 30.0)
+        .with_yield(y)
+        .with_flow(flow)
         .with_hardening(h)
+        .law()
         .unwrap()
 }
 

@@ -25,10 +25,12 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+mod distribution;
 mod history;
 mod newton;
 mod path;
 
+pub use distribution::{Distribution, DistributionError, Measure, Peak, angle_to_axis};
 pub use history::{History, Record};
 pub use newton::{DriveError, Observer, Options, drive};
 pub use path::{LoadPath, PathError, Resolved, Segment, standard};

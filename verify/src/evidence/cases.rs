@@ -5,7 +5,7 @@
 
 use super::EvidenceError;
 use mohr_core::plasticity::{Branch, ContactGroup, Flow, Law, Model, State};
-use mohr_core::{Dim, MandelDim, MandelVector, NormalTangential, Vector};
+use mohr_core::{Dim, MandelDim, MandelVector, Material, NormalTangential, Vector};
 
 /// Young's modulus of the cases, N/mm² (§4.3).
 pub const YOUNG: f64 = 30000.0;
@@ -22,9 +22,9 @@ pub const DRIVER_RULE: &str = "icosahedral:61";
 /// The microplane moduli $(C_N, C_T)$ of $E$ = [`YOUNG`] and Poisson's ratio `nu` (eq. 44).
 ///
 /// # Errors
-/// [`EvidenceError::Moduli`] outside $-1 \le \nu \le 1/4$.
+/// [`EvidenceError::Material`] outside $-1 \le \nu \le 1/4$.
 pub fn moduli(nu: f64) -> Result<NormalTangential, EvidenceError> {
-    Ok(NormalTangential::from_young_poisson(YOUNG, nu)?)
+    Ok(Material::new(YOUNG, nu, FRICTION).moduli()?)
 }
 
 /// The Drucker–Prager law of the microplane cases at $\nu = 0.2$: cohesion
@@ -33,8 +33,11 @@ pub fn moduli(nu: f64) -> Result<NormalTangential, EvidenceError> {
 /// # Errors
 /// [`EvidenceError::Law`] for a parameter out of range.
 pub fn law(flow: Flow, y: f64, h: f64) -> Result<Law, EvidenceError> {
-    let c = moduli(0.2)?;
-    Ok(Law::new(c.c_n, c.c_t, FRICTION, y, flow)?.with_hardening(h)?)
+    Ok(Material::new(YOUNG, 0.2, FRICTION)
+        .with_yield(y)
+        .with_flow(flow)
+        .with_hardening(h)
+        .law()?)
 }
 
 /// The `(n, w)` pairs of one of each antipodal pair of the sphere rule `name`.

@@ -121,9 +121,9 @@ pub enum EvidenceError {
     /// A quadrature rule could not be built.
     #[error(transparent)]
     Quadrature(#[from] mohr_quadrature::QuadratureError),
-    /// Moduli could not be split into normal and tangential parts.
+    /// The material constants are not admissible.
     #[error(transparent)]
-    Moduli(#[from] mohr_core::SplitError),
+    Material(#[from] mohr_core::MaterialError),
     /// A law could not be built.
     #[error(transparent)]
     Law(#[from] mohr_core::plasticity::LawError),
