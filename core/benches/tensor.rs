@@ -2,9 +2,9 @@
 //! reference: N:ε, T:ε, C:ε and the assembly of N⊗N.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use mohr_core::mandel::{self, Projections};
-use mohr_core::projection::{normal, normal_normal, tangential};
-use mohr_core::tensor2::{ddot, symmetric_from};
+use mohr_core::tensor::mandel::{self, Projections};
+use mohr_core::tensor::projection::{normal, normal_normal, tangential};
+use mohr_core::tensor::tensor2::{ddot, symmetric_from};
 use mohr_core::{Isotropic, Vector};
 use std::hint::black_box;
 

@@ -26,8 +26,8 @@
 //! direction-dependent moduli as in eqs. 37–39) without breaking the callers
 //! of [`Material::new`] or the files that deserialise into it.
 
-use crate::isotropic::{Isotropic, ModuliError};
-use crate::moduli::{NormalTangential, SplitError};
+use crate::elasticity::isotropic::{Isotropic, ModuliError};
+use crate::elasticity::moduli::{NormalTangential, SplitError};
 use crate::plasticity::{Flow, Law, LawError};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;

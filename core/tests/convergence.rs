@@ -16,7 +16,7 @@
 //! math allows, not a fit to this run.
 
 use mohr_core::granular::{ContactStiffness, ConvergenceStudy, MonteCarlo, Radii};
-use mohr_core::mandel::{Dim, MandelDim};
+use mohr_core::tensor::mandel::{Dim, MandelDim};
 
 const SIZES: [usize; 4] = [100, 1_000, 10_000, 100_000];
 const SEEDS: u64 = 16;

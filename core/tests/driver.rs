@@ -4,8 +4,8 @@
 //! `verify/tests/evidence.rs` (and printed by the report).
 
 use mohr_core::driver::{DriveError, History, LoadPath, Options, PathError, drive, standard};
-use mohr_core::mandel::from_mandel;
 use mohr_core::plasticity::{Flow, Model, Model3};
+use mohr_core::tensor::mandel::from_mandel;
 use mohr_core::{Material, Vector};
 
 fn model(flow: Flow, y: f64) -> Model3 {

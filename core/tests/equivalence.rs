@@ -20,10 +20,10 @@
 //! rule, and the worst over the 64 random cases (`-- --nocapture`).
 
 use mohr_core::check::rel_err_slice;
-use mohr_core::fabric::rule_points;
 use mohr_core::granular::{Assembly, ContactStiffness, Packing};
-use mohr_core::mandel::{Dim, MandelDim};
 use mohr_core::microplane::elastic::homogenize;
+use mohr_core::tensor::fabric::rule_points;
+use mohr_core::tensor::mandel::{Dim, MandelDim};
 use mohr_core::{Material, NormalTangential};
 use mohr_quadrature::Rule;
 use proptest::prelude::*;

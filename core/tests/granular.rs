@@ -13,9 +13,9 @@ use mohr_core::check::{rel_err, rel_err_slice};
 use mohr_core::granular::{
     Assembly, Cell, Contact, ContactStiffness, GranularError, Packing, dem_to_mohr,
 };
-use mohr_core::mandel::{self, Dim, MandelDim, MandelMatrix};
-use mohr_core::projection::{normal_normal, tangential_tangential};
-use mohr_core::tensor2::symmetric_from;
+use mohr_core::tensor::mandel::{self, Dim, MandelDim, MandelMatrix};
+use mohr_core::tensor::projection::{normal_normal, tangential_tangential};
+use mohr_core::tensor::tensor2::symmetric_from;
 use mohr_core::{Isotropic, SplitError, Tensor2, Tensor4, Vector};
 use mohr_quadrature::Rule;
 
@@ -234,7 +234,13 @@ fn rule_assembly<const D: usize>(
     volume: f64,
     k: ContactStiffness,
 ) -> Assembly<D> {
-    Assembly::on_rule(mohr_core::fabric::rule_points(rule), radius, volume, &k).expect("valid")
+    Assembly::on_rule(
+        mohr_core::tensor::fabric::rule_points(rule),
+        radius,
+        volume,
+        &k,
+    )
+    .expect("valid")
 }
 
 /// Eqs. 17–22: contacts on the points of an equal-weight rule exact to degree
@@ -291,8 +297,9 @@ where
     );
     // and the fabric identities D⟨N⊗N⟩ = (D I_vol + 2I)/(D+2), D⟨TᵀT⟩ = D(I − I_vol)/(D+2)
     let d = D as f64;
-    let (nn_rule, tt) =
-        mohr_core::fabric::projection_means::<D, M>(mohr_core::fabric::rule_points(rule));
+    let (nn_rule, tt) = mohr_core::tensor::fabric::projection_means::<D, M>(
+        mohr_core::tensor::fabric::rule_points(rule),
+    );
     let nn = mandel::from_tensor4::<D, M>(
         &((Tensor4::<D>::vol_identity() * d + Tensor4::<D>::sym_identity() * 2.0)
             * (1.0 / (d * (d + 2.0)))),
@@ -351,8 +358,8 @@ fn continuum_limit_d3_against_a_fine_sphere_rule() {
 /// (through the full-index projections), f = k_N Δl_N n + k_T Δl_T.
 #[test]
 fn eqs1_to_9_contact_kinematics_and_force() {
-    use mohr_core::projection::{normal, tangential};
-    use mohr_core::tensor2::ddot;
+    use mohr_core::tensor::projection::{normal, tangential};
+    use mohr_core::tensor::tensor2::ddot;
     let l = Vector::<3>::new(0.3, -1.2, 0.8);
     let c = Contact::new(l)
         .and_then(|c| c.with_stiffness(2.0, 0.5))

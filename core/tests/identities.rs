@@ -11,11 +11,11 @@
 //! are √(D²)·u. We assert the 1e-15 relative to that scale.
 
 use mohr_core::check::rel_err_slice;
-use mohr_core::mandel::{self, Dim, MandelDim, Projections};
-use mohr_core::projection::{
+use mohr_core::tensor::mandel::{self, Dim, MandelDim, Projections};
+use mohr_core::tensor::projection::{
     normal, normal_normal, normal_part, tangential, tangential_part, tangential_tangential,
 };
-use mohr_core::tensor2::{ddot, dyad, sym};
+use mohr_core::tensor::tensor2::{ddot, dyad, sym};
 use mohr_core::{Isotropic, IsotropicFit, Tensor2, Tensor4, Vector};
 use proptest::prelude::*;
 use quickcheck::{Arbitrary, Gen, QuickCheck};
@@ -355,9 +355,9 @@ fn isotropic_tensor_has_minor_and_major_symmetry() {
 #[test]
 fn fabric_tensors_of_an_exact_rule_are_the_isotropic_moments() {
     let rule = mohr_quadrature::sphere("lebedev:17").unwrap();
-    let second = mohr_core::fabric::second(mohr_core::fabric::rule_points(&rule));
-    let fourth = mohr_core::fabric::fourth(mohr_core::fabric::rule_points(&rule));
-    let d = mohr_core::tensor2::kronecker;
+    let second = mohr_core::tensor::fabric::second(mohr_core::tensor::fabric::rule_points(&rule));
+    let fourth = mohr_core::tensor::fabric::fourth(mohr_core::tensor::fabric::rule_points(&rule));
+    let d = mohr_core::tensor::tensor2::kronecker;
     for i in 0..3 {
         for j in 0..3 {
             assert!((second[(i, j)] - d(i, j) / 3.0).abs() < 1e-15);

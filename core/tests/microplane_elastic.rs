@@ -7,12 +7,12 @@
 //! flops: 1e-14.
 
 use mohr_core::check::{rel_err, rel_err_slice};
-use mohr_core::fabric::rule_points;
-use mohr_core::mandel::{Dim, MandelDim, MandelMatrix, MandelVector};
+use mohr_core::elasticity::moduli::VolumetricDeviatoricTangential as Vdt;
 use mohr_core::microplane::elastic::{
     VdtForm, analytic, analytic_vdt, homogenize, homogenize_directional, homogenize_vdt, stress,
 };
-use mohr_core::moduli::VolumetricDeviatoricTangential as Vdt;
+use mohr_core::tensor::fabric::rule_points;
+use mohr_core::tensor::mandel::{Dim, MandelDim, MandelMatrix, MandelVector};
 use mohr_core::{Isotropic, Material, MaterialError, ModuliError, NormalTangential, SplitError};
 use mohr_quadrature::Rule;
 

@@ -11,11 +11,11 @@
 
 use mohr_core::check::rel_err_slice;
 use mohr_core::granular::continuum::Packing;
-use mohr_core::mandel::{self, MandelMatrix, MandelVector};
 use mohr_core::plasticity::kernel::return_map;
 use mohr_core::plasticity::{
     Branch, ContactGroup, Dispatch, Flow, Law, Model, Model2, Model3, State,
 };
+use mohr_core::tensor::mandel::{self, MandelMatrix, MandelVector};
 use mohr_core::{Material, NormalTangential, Tensor2, Vector};
 
 const E: f64 = 30000.0;

@@ -16,9 +16,9 @@
 //! they agree to a few ulp of that scale; 1e-14 relative leaves a factor ~45.
 
 use mohr_core::driver::{Options, drive, standard};
-use mohr_core::mandel::{self, MandelVector};
 use mohr_core::plasticity::{Flow, Law, Model};
-use mohr_core::tensor2::{dyad, sym};
+use mohr_core::tensor::mandel::{self, MandelVector};
+use mohr_core::tensor::tensor2::{dyad, sym};
 use mohr_core::{Material, Tensor2, Vector};
 
 const TOL: f64 = 1e-14;

@@ -31,8 +31,8 @@
 use super::Failure;
 use mohr_core::Material;
 use mohr_core::driver::{DriveError, History, LoadPath, Options, Segment, drive};
-use mohr_core::mandel::{component_names, from_mandel};
 use mohr_core::plasticity::{Law, Model};
+use mohr_core::tensor::mandel::{component_names, from_mandel};
 use mohr_quadrature::registry;
 use serde::Deserialize;
 use std::io::IsTerminal;

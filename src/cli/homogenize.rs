@@ -6,9 +6,9 @@
 use super::Failure;
 use super::moduli::num;
 use mohr_core::dem::{self, BranchSource, CellVectors, DemAssembly, DemData, ForceColumns, Volume};
+use mohr_core::elasticity::moduli::VolumetricDeviatoricTangential;
 use mohr_core::granular::Assembly;
-use mohr_core::mandel::{Dim, MandelDim, MandelMatrix};
-use mohr_core::moduli::VolumetricDeviatoricTangential;
+use mohr_core::tensor::mandel::{Dim, MandelDim, MandelMatrix};
 use mohr_core::{IsotropicFit, NormalTangential, Tensor2};
 use serde_json::{Value, json};
 use std::path::PathBuf;

@@ -4,8 +4,8 @@
 //! contacts of radius r in V (eqs. 22–25, Table 1).
 
 use super::Failure;
+use mohr_core::elasticity::moduli::VolumetricDeviatoricTangential;
 use mohr_core::granular::{ContactStiffness, Packing};
-use mohr_core::moduli::VolumetricDeviatoricTangential;
 use mohr_core::{Isotropic, NormalTangential, SplitError};
 use serde_json::{Map, Value, json};
 

@@ -5,11 +5,11 @@
 
 use super::plot::{Axes, Series, line_plot};
 use super::{Figure, Report, ReportError, Section};
-use mohr_core::fabric::rule_points;
 use mohr_core::granular::{
     Assembly, ContactStiffness, ConvergenceStudy, MonteCarlo, Packing, Radii,
 };
 use mohr_core::microplane::elastic::homogenize;
+use mohr_core::tensor::fabric::rule_points;
 use mohr_core::{Dim, Isotropic, MandelDim, NormalTangential};
 use mohr_quadrature::{Rule, circle_rules, sphere_rules};
 use mohr_verify::markdown::table1_markdown_dim;

@@ -7,7 +7,7 @@
 use super::plot::{Axes, Series, ValuedHemisphere, hemisphere_values_plot, line_plot, polar_plot};
 use super::{Figure, Report, ReportError, Section};
 use mohr_core::driver::Measure;
-use mohr_core::mandel::from_mandel;
+use mohr_core::tensor::mandel::from_mandel;
 use mohr_verify::example43::{
     ANGLE_TOLERANCE, AXIAL_STRAIN, Case, Example43, FINE_RULE, FRICTION, GROWTH_MARGIN, POISSON,
     Problem, RULE, SHEAR_STRAIN, STEPS, YOUNG,

@@ -1,7 +1,7 @@
 //! Report section: the fabric identities of eqs. 5–7, exact and numeric.
 
 use super::{Report, ReportError, Section};
-use mohr_core::fabric::projection_means;
+use mohr_core::tensor::fabric::projection_means;
 use mohr_core::{Isotropic, MandelMatrix, Vector};
 use mohr_quadrature::registry;
 use mohr_verify::{check_fabric, fabric_coefficients};

@@ -9,8 +9,8 @@
 
 use super::plot::{self, Axes, Hemisphere, Series};
 use super::{Figure, Report, ReportError, Section};
-use mohr_core::fabric::projection_means;
-use mohr_core::mandel::from_tensor4;
+use mohr_core::tensor::fabric::projection_means;
+use mohr_core::tensor::mandel::from_tensor4;
 use mohr_core::{Dim, Isotropic, MandelDim, MandelMatrix, NormalTangential, Tensor4, Vector};
 use mohr_quadrature::certificate::{Certificate, EXACT, INEXACT};
 use mohr_quadrature::{Rule, RuleInfo, circle_rules, circle_table, sphere, sphere_table};

@@ -29,8 +29,8 @@
 
 use std::sync::LazyLock;
 
-use mohr_core::fabric::projection_means;
-use mohr_core::mandel::from_tensor4;
+use mohr_core::tensor::fabric::projection_means;
+use mohr_core::tensor::mandel::from_tensor4;
 use mohr_core::{Dim, MandelDim, MandelMatrix, Tensor4, Vector};
 use mohr_quadrature::{Rule, circle, circle_rules, sphere, sphere_rules};
 use mohr_verify::{check_fabric, mean_nn, mean_tt};

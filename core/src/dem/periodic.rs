@@ -5,7 +5,7 @@
 use super::error::{DemError, Location, Problem};
 use super::row::Row;
 use crate::granular::{Cell, GranularError};
-use crate::tensor2::Vector;
+use crate::tensor::tensor2::Vector;
 use std::collections::HashMap;
 use std::io::Read;
 

@@ -1,7 +1,7 @@
 //! One CSV record: typed fields with their location for the error message.
 
 use super::error::{DemError, Location, Problem};
-use crate::tensor2::Vector;
+use crate::tensor::tensor2::Vector;
 
 /// A record of a CSV file with its line and the header's names.
 pub(crate) struct Row<'a> {

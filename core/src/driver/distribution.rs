@@ -10,9 +10,9 @@
 //! $\ell^1$ sense.
 
 use super::history::History;
-use crate::mandel::{Dim, MandelDim, to_tensor2};
-use crate::projection::normal_tangential_parts;
-use crate::tensor2::{Tensor2, Vector};
+use crate::tensor::mandel::{Dim, MandelDim, to_tensor2};
+use crate::tensor::projection::normal_tangential_parts;
+use crate::tensor::tensor2::{Tensor2, Vector};
 use mohr_quadrature::Rule;
 use thiserror::Error;
 
@@ -208,7 +208,7 @@ where
 mod tests {
     use super::*;
     use crate::driver::Record;
-    use crate::mandel::MandelVector;
+    use crate::tensor::mandel::MandelVector;
 
     fn distribution_2d() -> Distribution<2> {
         let s = std::f64::consts::FRAC_1_SQRT_2;

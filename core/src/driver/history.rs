@@ -2,7 +2,7 @@
 //! and the fractions of sliding and open directions; at the end, the
 //! per-direction multiplier $\gamma$ and opening.
 
-use crate::mandel::{Dim, MandelDim, MandelVector, component_names, from_mandel};
+use crate::tensor::mandel::{Dim, MandelDim, MandelVector, component_names, from_mandel};
 use serde::Serialize;
 use std::fmt::Write;
 

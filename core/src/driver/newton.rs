@@ -18,8 +18,8 @@
 
 use super::history::{History, Record};
 use super::path::{LoadPath, PathError, Resolved};
-use crate::mandel::{Dim, MandelDim, MandelMatrix, MandelVector};
 use crate::plasticity::{Model, State};
+use crate::tensor::mandel::{Dim, MandelDim, MandelMatrix, MandelVector};
 use nalgebra::{Const, DMatrix, DVector, DimMin, SMatrix, SVector};
 use thiserror::Error;
 

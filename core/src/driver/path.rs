@@ -17,7 +17,7 @@
 //! stress; within a segment it moves linearly, in `steps` equal increments,
 //! from its value at the segment's start to the target.
 
-use crate::mandel::{Dim, MandelDim, MandelVector, component_names, to_mandel};
+use crate::tensor::mandel::{Dim, MandelDim, MandelVector, component_names, to_mandel};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use thiserror::Error;
@@ -125,6 +125,7 @@ impl LoadPath {
     ///
     /// # Errors
     /// [`PathError::Parse`] with the parser's message (line and column).
+    #[cfg(feature = "io")]
     pub fn from_toml(text: &str) -> Result<Self, PathError> {
         toml::from_str(text).map_err(|e| PathError::Parse(e.to_string()))
     }
@@ -133,11 +134,13 @@ impl LoadPath {
     ///
     /// # Errors
     /// [`PathError::Parse`] with the parser's message.
+    #[cfg(feature = "io")]
     pub fn from_json(text: &str) -> Result<Self, PathError> {
         serde_json::from_str(text).map_err(|e| PathError::Parse(e.to_string()))
     }
 
     /// The path as TOML.
+    #[cfg(feature = "io")]
     pub fn to_toml(&self) -> String {
         // A LoadPath is maps of strings to finite floats: always representable.
         toml::to_string(self).unwrap_or_default()

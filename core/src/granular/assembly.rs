@@ -2,8 +2,8 @@
 //! (eq. 12), the coordination number and per-contact force statistics.
 
 use super::contact::{Contact, GranularError, finite_vector};
-use crate::projection::normal_tangential_parts;
-use crate::tensor2::{Tensor2, Vector, skew, sym};
+use crate::tensor::projection::normal_tangential_parts;
+use crate::tensor::tensor2::{Tensor2, Vector, skew, sym};
 use nalgebra::SMatrix;
 use std::collections::HashSet;
 

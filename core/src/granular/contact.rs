@@ -2,8 +2,8 @@
 //! force; its Voigt kinematics (eqs. 1–4) and linear contact law (eqs. 8–9);
 //! the sign convention shared with DEM codes; the typed input errors.
 
-use crate::projection::normal_tangential_parts;
-use crate::tensor2::{Tensor2, Vector};
+use crate::tensor::projection::normal_tangential_parts;
+use crate::tensor::tensor2::{Tensor2, Vector};
 use mohr_quadrature::QuadratureError;
 use std::ops::Neg;
 use thiserror::Error;

@@ -6,7 +6,7 @@
 //! $$\mathcal C = \frac{4Nr^2}{DV}\,D\big\langle k_N\mathbf N\otimes\mathbf N + k_T\mathbf T^T\cdot\mathbf T\big\rangle,$$
 //! the microplane tensor (eq. 38) with $C = \frac{4Nr^2}{DV}\,k$, i.e.
 //! $$k = \frac{DV}{4Nr^2}\,C\qquad(\tfrac{3V}{4Nr^2}\text{ in 3-D: eqs. 24 vs 43}).$$
-//! With the fabric identities of [`crate::moduli`] (eq. 21 for $D = 3$):
+//! With the fabric identities of [`crate::elasticity::moduli`] (eq. 21 for $D = 3$):
 //! $$\mathcal C = \frac{4Nr^2}{(D+2)V}(k_N - k_T)\,\mathcal I^{vol} + \frac{4Nr^2}{D(D+2)V}(2k_N + Dk_T)\,\mathcal I,$$
 //! $$\lambda = \frac{4Nr^2}{D(D+2)V}(k_N - k_T),\qquad \mu = \frac{2Nr^2}{D(D+2)V}(2k_N + Dk_T)\quad(\text{eq. 22}).$$
 //! **Discs ($D = 2$, $V$ the area):** $\lambda = \frac{Nr^2}{2V}(k_N - k_T)$,
@@ -16,10 +16,10 @@
 
 use super::assembly::Assembly;
 use super::contact::{Contact, GranularError};
-use crate::isotropic::Isotropic;
-use crate::mandel::{Dim, MandelDim, MandelMatrix};
-use crate::moduli::{NormalTangential, SplitError};
-use crate::tensor2::Vector;
+use crate::elasticity::isotropic::Isotropic;
+use crate::elasticity::moduli::{NormalTangential, SplitError};
+use crate::tensor::mandel::{Dim, MandelDim, MandelMatrix};
+use crate::tensor::tensor2::Vector;
 
 /// The contact stiffnesses $(k_N, k_T)$ of eq. 8.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -7,8 +7,8 @@
 use super::assembly::Assembly;
 use super::contact::{Contact, GranularError};
 use super::continuum::{ContactStiffness, Packing};
-use crate::mandel::{Dim, MandelDim};
-use crate::tensor2::Vector;
+use crate::tensor::mandel::{Dim, MandelDim};
+use crate::tensor::tensor2::Vector;
 use mohr_quadrature::{QuadratureError, Rule};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;

@@ -12,9 +12,9 @@
 //! no allocation. The full-index form of eq. 16 is the reference it is tested against.
 
 use super::assembly::{Assembly, ForceStress, StressSum};
-use crate::mandel::{self, Dim, MandelDim, MandelMatrix, MandelVector};
-use crate::tensor2::{Tensor2, kronecker as d};
-use crate::tensor4::Tensor4;
+use crate::tensor::mandel::{self, Dim, MandelDim, MandelMatrix, MandelVector};
+use crate::tensor::tensor2::{Tensor2, kronecker as d};
+use crate::tensor::tensor4::Tensor4;
 
 /// Everything the homogenization of an assembly gives, in one pass.
 #[derive(Debug, Clone, Copy, PartialEq)]

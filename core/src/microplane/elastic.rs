@@ -3,11 +3,11 @@
 //! analytically (eq. 40), for the N–T and the V–D–T splits, in Mandel form.
 //!
 //! A rule is any list of `(n, w)` pairs with weights summing to one, e.g.
-//! [`crate::fabric::rule_points`] of a `mohr_quadrature::Rule`.
+//! [`crate::tensor::fabric::rule_points`] of a `mohr_quadrature::Rule`.
 
-use crate::mandel::{Dim, MandelDim, MandelMatrix, MandelVector, Projections};
-use crate::moduli::{NormalTangential, VolumetricDeviatoricTangential};
-use crate::tensor2::Vector;
+use crate::elasticity::moduli::{NormalTangential, VolumetricDeviatoricTangential};
+use crate::tensor::mandel::{Dim, MandelDim, MandelMatrix, MandelVector, Projections};
+use crate::tensor::tensor2::Vector;
 
 /// The Mandel form of the unit tensor $\mathbf 1$.
 pub fn unit_mandel<const D: usize, const M: usize>() -> MandelVector<M>
@@ -80,7 +80,7 @@ where
     homogenize_directional(rule, |_| *c)
 }
 
-/// The analytic integral (eq. 40, general $D$ in [`crate::moduli`]):
+/// The analytic integral (eq. 40, general $D$ in [`crate::elasticity::moduli`]):
 /// $\mathcal C = \frac{D(C_N - C_T)}{D+2}\mathcal I^{vol} + \frac{2C_N + DC_T}{D+2}\mathcal I$.
 pub fn analytic<const D: usize, const M: usize>(c: &NormalTangential) -> MandelMatrix<M>
 where

@@ -2,7 +2,7 @@
 //! committed state, one strain and one output slot per point.
 
 use super::{Model, State};
-use crate::mandel::{Dim, MandelDim, MandelMatrix, MandelVector};
+use crate::tensor::mandel::{Dim, MandelDim, MandelMatrix, MandelVector};
 use rayon::prelude::*;
 
 impl<const D: usize, const M: usize> Model<D, M>

@@ -56,7 +56,7 @@
 //! `docs/corrections.md`).
 
 use super::law::Law;
-use crate::tensor2::Vector;
+use crate::tensor::tensor2::Vector;
 
 /// Which branch of the return map a direction took in its last step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]

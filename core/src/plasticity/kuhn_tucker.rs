@@ -2,7 +2,7 @@
 
 use super::model::{Model, project};
 use super::state::State;
-use crate::mandel::{self, Dim, MandelDim, MandelVector};
+use crate::tensor::mandel::{self, Dim, MandelDim, MandelVector};
 
 /// Summary of the Kuhn–Tucker conditions (eqs. 53, 64) over all directions
 /// after a step, in units of the traction scale.

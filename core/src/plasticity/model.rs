@@ -25,9 +25,9 @@ use super::law::Law;
 use super::state::State;
 use super::update::Lanes;
 use crate::granular::continuum::Packing;
-use crate::mandel::{Dim, MandelDim, MandelMatrix, Projections};
-use crate::projection::normal_tangential_parts;
-use crate::tensor2::{Tensor2, Vector};
+use crate::tensor::mandel::{Dim, MandelDim, MandelMatrix, Projections};
+use crate::tensor::projection::normal_tangential_parts;
+use crate::tensor::tensor2::{Tensor2, Vector};
 use mohr_quadrature::Rule;
 use thiserror::Error;
 

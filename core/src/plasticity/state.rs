@@ -1,7 +1,7 @@
 //! The per-direction internal variables of a [`Model`](super::Model) (eqs. 48, 59).
 
 use super::kernel::Branch;
-use crate::tensor2::Vector;
+use crate::tensor::tensor2::Vector;
 
 /// The per-direction internal variables of a model, stored as a structure of
 /// arrays (one contiguous array per variable).

@@ -6,8 +6,8 @@ use super::kernel::{Branch, LocalTangent, OverH, sliding_factors};
 use super::law::Law;
 use super::model::{Model, project};
 use super::state::State;
-use crate::mandel::{self, Dim, MandelDim, MandelMatrix, MandelVector};
-use crate::tensor2::{Tensor2, Vector, kronecker as d};
+use crate::tensor::mandel::{self, Dim, MandelDim, MandelMatrix, MandelVector};
+use crate::tensor::tensor2::{Tensor2, Vector, kronecker as d};
 use nalgebra::Vector3;
 
 /// How the yield normal and the flow direction are ordered in the dyadic

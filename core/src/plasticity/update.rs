@@ -18,8 +18,8 @@ use super::kernel::{Branch, return_from_trial, trial_lanes};
 use super::model::Model;
 use super::state::State;
 use super::tangent::Corrections;
-use crate::mandel::{self, Dim, MandelDim, MandelMatrix, MandelVector};
-use crate::tensor2::Vector;
+use crate::tensor::mandel::{self, Dim, MandelDim, MandelMatrix, MandelVector};
+use crate::tensor::tensor2::Vector;
 use std::f64::consts::FRAC_1_SQRT_2;
 
 /// The geometry as the hot loop reads it: component `i` of every $\mathbf n_c$,

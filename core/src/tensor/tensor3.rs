@@ -1,7 +1,7 @@
 //! Third-order tensors in full index form, in particular the tangential
 //! projection $\mathbf T(\mathbf n)$ of eq. 5.
 
-use crate::tensor2::{Tensor2, Vector};
+use crate::tensor::tensor2::{Tensor2, Vector};
 
 /// A third-order tensor $A_{ijk}$ of $\mathbb R^{D\times D\times D}$.
 #[derive(Debug, Clone, Copy, PartialEq)]

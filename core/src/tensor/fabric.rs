@@ -2,9 +2,9 @@
 //! direction, from a list of `(n, w)` pairs with weights summing to one
 //! (eqs. 6–7 as $\frac{3}{4\pi}\int_\Omega F\,d\Omega \approx D\sum_c w_c F(\mathbf n_c)$).
 
-use crate::mandel::{Dim, MandelDim, MandelMatrix, Projections};
-use crate::tensor2::{Tensor2, Vector, dyad};
-use crate::tensor4::Tensor4;
+use crate::tensor::mandel::{Dim, MandelDim, MandelMatrix, Projections};
+use crate::tensor::tensor2::{Tensor2, Vector, dyad};
+use crate::tensor::tensor4::Tensor4;
 use mohr_quadrature::Rule;
 
 /// The `(n, w)` pairs of a quadrature rule as core vectors, the input of every
@@ -23,7 +23,7 @@ pub fn second<const D: usize>(rule: impl IntoIterator<Item = (Vector<D>, f64)>) 
 pub fn fourth<const D: usize>(rule: impl IntoIterator<Item = (Vector<D>, f64)>) -> Tensor4<D> {
     let mut c = Tensor4::<D>::zero();
     for (n, w) in rule {
-        c = c + crate::projection::normal_normal(&n) * w;
+        c = c + crate::tensor::projection::normal_normal(&n) * w;
     }
     c
 }

@@ -2,9 +2,9 @@
 //! in full index form, the split of a vector into its normal and tangential
 //! parts (eqs. 3–4, 9), and the fourth-order products integrated in eq. 7.
 
-use crate::tensor2::{Tensor2, Vector, dyad, kronecker as d};
-use crate::tensor3::Tensor3;
-use crate::tensor4::Tensor4;
+use crate::tensor::tensor2::{Tensor2, Vector, dyad, kronecker as d};
+use crate::tensor::tensor3::Tensor3;
+use crate::tensor::tensor4::Tensor4;
 
 /// The normal projection $\mathbf N(\mathbf n) = \mathbf n\otimes\mathbf n$ (eq. 5),
 /// so that $\varepsilon_N = \mathbf N:\boldsymbol\varepsilon$ (eqs. 4, 29).

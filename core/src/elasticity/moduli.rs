@@ -17,7 +17,7 @@
 //! C_N = D\lambda + 2\mu,\quad C_T = 2\mu - 2\lambda .$$
 //! For $D = 2$: $\lambda = \tfrac14(C_N - C_T)$, $\mu = \tfrac14(C_N + C_T)$, $C_N = 2\lambda + 2\mu$.
 //! In every $D$, $C_T \ge 0 \Leftrightarrow \lambda \le \mu \Leftrightarrow \nu \le 1/4$
-//! ($\nu$ the 3-D Poisson ratio of $(\lambda, \mu)$, see [`crate::isotropic`]): the N–T
+//! ($\nu$ the 3-D Poisson ratio of $(\lambda, \mu)$, see [`crate::elasticity::isotropic`]): the N–T
 //! split spans only $-1 \le \nu \le 1/4$ with $C_T \ge 0$, and outside it
 //! [`NormalTangential::from_isotropic`] refuses with a typed error pointing to the V–D–T split.
 //!
@@ -35,7 +35,7 @@
 //! $\eta = 1$ gives $C_D = C_T = 2\mu$. All three moduli are positive for every $-1 < \nu < 1/2$.
 //! The N–T split is the V–D–T split with $C_V = C_D = C_N$ ([`VolumetricDeviatoricTangential::from_normal_tangential`]).
 
-use crate::isotropic::{Isotropic, ModuliError};
+use crate::elasticity::isotropic::{Isotropic, ModuliError};
 use thiserror::Error;
 
 /// A conversion to microplane moduli that the chosen split cannot represent.

@@ -7,9 +7,9 @@
 //! Poisson's ratio are the 3-D ones. The bulk modulus is the $D$-dimensional
 //! one, $\mathcal C:\mathbf 1 = D K\,\mathbf 1$, i.e. $K = \lambda + 2\mu/D$.
 
-use crate::mandel::{self, Dim, MandelDim, MandelMatrix};
-use crate::tensor2::identity;
-use crate::tensor4::Tensor4;
+use crate::tensor::mandel::{self, Dim, MandelDim, MandelMatrix};
+use crate::tensor::tensor2::identity;
+use crate::tensor::tensor4::Tensor4;
 use thiserror::Error;
 
 /// A bad elastic constant, with the value, the admissible range and the fix.

@@ -15,8 +15,8 @@
 //! ([`dyad`]) and $[\mathbf v\otimes\mathbf n]^{sym}$ ([`sym_dyad`]), and the
 //! projections of a direction ([`Projections`]).
 
-use crate::tensor2::{Tensor2, Vector, kronecker as d};
-use crate::tensor4::Tensor4;
+use crate::tensor::tensor2::{Tensor2, Vector, kronecker as d};
+use crate::tensor::tensor4::Tensor4;
 use nalgebra::{SMatrix, SVector};
 use std::f64::consts::SQRT_2;
 

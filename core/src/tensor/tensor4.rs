@@ -1,8 +1,8 @@
 //! Fourth-order tensors in full index form: identities, products and
 //! symmetry checks. The reference against which the Mandel fast path is tested.
 
-use crate::tensor2::{Tensor2, identity, kronecker as d};
-use crate::tensor3::Tensor3;
+use crate::tensor::tensor2::{Tensor2, identity, kronecker as d};
+use crate::tensor::tensor3::Tensor3;
 use std::ops::{Add, Mul, Sub};
 
 /// A fourth-order tensor $C_{ijkl}$ of $\mathbb R^{D^4}$.
