@@ -1,6 +1,6 @@
 //! Report section: verification at a glance — the figures behind the tests
 //! of the elasto-plastic models, each with the tolerance it must meet, as
-//! computed by [`mohr_verify::evidence`] (the code `verify/tests/evidence.rs`
+//! computed by [`mohr_verify::evidence`] (the code `verify/tests/spec/evidence.rs`
 //! asserts).
 
 use super::{Report, ReportError, Section};
@@ -297,7 +297,7 @@ fn kuhn_tucker(body: &mut String) -> Result<(), ReportError> {
 pub(super) fn add(report: &mut Report) -> Result<(), ReportError> {
     let mut body = String::from(
         "The figures behind the tests of the elasto-plastic models (§4), computed by \
-         `mohr_verify::evidence` — the code `verify/tests/evidence.rs` asserts against \
+         `mohr_verify::evidence` — the code `verify/tests/spec/evidence.rs` asserts against \
          the same tolerances, each test with a planted fault that shows it can fail. \
          Each cell gives the figure and, in parentheses, the bound it must meet; \
          figures at rounding level are shown as a bound. The material is that of §4.3 \

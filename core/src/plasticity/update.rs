@@ -11,7 +11,7 @@
 //! Rust never fuses a multiply and an add on its own — so for finite results
 //! they agree bit for bit (only NaN payloads are unspecified by the
 //! language); [`Model::portable`] keeps to the baseline, and
-//! `core/tests/plasticity.rs` checks the two against each other, also on the
+//! `core/tests/spec/plasticity.rs` checks the two against each other, also on the
 //! optimized build in CI.
 
 use super::kernel::{Branch, return_from_trial, trial_lanes};

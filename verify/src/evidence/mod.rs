@@ -1,7 +1,7 @@
 //! Verification at a glance: the measurements behind the tests of the
 //! elasto-plastic models of the paper's §4 (eqs. 48–68), as library
 //! functions that return the figure, the tolerance it must meet and where
-//! that tolerance comes from. The tests (`verify/tests/evidence.rs`) assert
+//! that tolerance comes from. The tests (`verify/tests/spec/evidence.rs`) assert
 //! them and the report prints them — one computation for both.
 //!
 //! | check | paper | item |

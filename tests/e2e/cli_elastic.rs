@@ -2,8 +2,7 @@
 //! conversions, the out-of-range ν message, homogenization of a lattice
 //! fixture in text and JSON, and malformed CSVs naming file, line and column.
 
-mod common;
-use common::mohr;
+use crate::common::mohr;
 
 use std::path::{Path, PathBuf};
 use std::process::Output;

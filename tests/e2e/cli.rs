@@ -1,7 +1,6 @@
 //! End-to-end tests of the CLI skeleton: help, `fabric`, and one-line errors.
 
-mod common;
-use common::mohr;
+use crate::common::mohr;
 
 use std::process::Output;
 

@@ -1,8 +1,7 @@
 //! End-to-end tests of `mohr rules`: the registry listing, a rule's points
 //! and weights in CSV and JSON, the degree check, and one-line errors.
 
-mod common;
-use common::mohr;
+use crate::common::mohr;
 
 use std::process::Output;
 

@@ -1,7 +1,7 @@
 //! The material-point driver: mixed control, step cutting and typed
 //! errors, load paths as data. Newton's quadratic convergence on plastic
 //! steps is measured by `mohr_verify::evidence::newton` and asserted in
-//! `verify/tests/evidence.rs` (and printed by the report).
+//! `verify/tests/spec/evidence.rs` (and printed by the report).
 
 use mohr_core::driver::{DriveError, History, LoadPath, Options, PathError, drive, standard};
 use mohr_core::plasticity::{Flow, Model, Model3};

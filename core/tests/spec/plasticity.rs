@@ -3,7 +3,7 @@
 //! batch and the vector dispatch. The finite-difference tangents, their
 //! symmetry, the zero-step limit of eqs. 58/68 and Kuhn–Tucker after every
 //! step are measured by `mohr_verify::evidence` and asserted in
-//! `verify/tests/evidence.rs` (and printed by the report).
+//! `verify/tests/spec/evidence.rs` (and printed by the report).
 //!
 //! Tolerances. Identities that hold in exact arithmetic (Table 2,
 //! objectivity) are checked to 1e-12 relative: a few hundred roundings of

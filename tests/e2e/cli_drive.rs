@@ -1,7 +1,6 @@
 //! End-to-end tests of `mohr drive` on the shipped load files.
 
-mod common;
-use common::mohr;
+use crate::common::mohr;
 
 use mohr::verify::example43::{Problem, run};
 use std::fs;

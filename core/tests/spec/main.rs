@@ -1,0 +1,12 @@
+//! The integration tests of mohr-core, one binary (one link) with a module per
+//! part of the paper: run one part with `cargo test -p mohr-core --test spec plasticity::`.
+
+mod convergence;
+mod dem;
+mod driver;
+mod equivalence;
+mod granular;
+mod identities;
+mod microplane_elastic;
+mod plasticity;
+mod plasticity_reference;

@@ -1,0 +1,10 @@
+//! End-to-end tests of the `mohr` binary and its report, one test binary with a
+//! module per subcommand (and `common`, the helper that runs the binary).
+
+mod cli;
+mod cli_drive;
+mod cli_elastic;
+mod cli_rules;
+mod common;
+mod example43;
+mod report;
