@@ -10,9 +10,6 @@
 //! $\ell^1$ sense.
 
 use super::history::History;
-use crate::tensor::mandel::{Dim, MandelDim, to_tensor2};
-use crate::tensor::projection::normal_tangential_parts;
-use crate::tensor::tensor2::{Tensor2, Vector};
 use mohr_quadrature::Rule;
 use thiserror::Error;
 
@@ -182,33 +179,10 @@ impl<const D: usize> Distribution<D> {
     }
 }
 
-impl<const D: usize, const M: usize> History<D, M>
-where
-    Dim<D>: MandelDim<M>,
-{
-    /// The strain tensor after the last step (tensor components; zero for a
-    /// history without steps).
-    pub fn final_strain(&self) -> Tensor2<D> {
-        self.records
-            .last()
-            .map_or_else(Tensor2::<D>::zeros, |r| to_tensor2::<D, M>(&r.strain))
-    }
-
-    /// The final strain vector $\boldsymbol\varepsilon\cdot\mathbf n$ of direction
-    /// `n` split as in eq. 29: $(\varepsilon_N, \lVert\boldsymbol\varepsilon_T\rVert)$.
-    pub fn strain_split(&self, n: &[f64; D]) -> (f64, f64) {
-        let n = Vector::<D>::from(*n);
-        let v = self.final_strain() * n;
-        let (e_n, e_t) = normal_tangential_parts(&n, &v);
-        (e_n, e_t.norm())
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::driver::Record;
-    use crate::tensor::mandel::MandelVector;
+    use crate::tensor::tensor2::Tensor2;
 
     fn distribution_2d() -> Distribution<2> {
         let s = std::f64::consts::FRAC_1_SQRT_2;
@@ -275,37 +249,5 @@ mod tests {
             })
         );
         assert_eq!(history.final_strain(), Tensor2::<2>::zeros());
-    }
-
-    #[test]
-    fn the_strain_split_is_normal_and_tangential() {
-        // ε = diag(1, −1) + 2·sym(e1⊗e2)·½: on e1, ε·n = (1, 0.5).
-        let mut strain = MandelVector::<3>::zeros();
-        strain[0] = 1.0;
-        strain[1] = -1.0;
-        strain[2] = std::f64::consts::SQRT_2 * 0.5;
-        let history = History::<2, 3> {
-            name: "one step".into(),
-            records: vec![Record {
-                step: 1,
-                segment: 1,
-                strain,
-                stress: MandelVector::<3>::zeros(),
-                iterations: 1,
-                substeps: 1,
-                residuals: Vec::new(),
-                sliding: 0.0,
-                open: 0.0,
-            }],
-            directions: Vec::new(),
-            gamma: Vec::new(),
-            opening: Vec::new(),
-        };
-        let (e_n, e_t) = history.strain_split(&[1.0, 0.0]);
-        assert_eq!(e_n, 1.0);
-        assert!((e_t - 0.5).abs() < 1e-15, "{e_t}");
-        let (e_n, e_t) = history.strain_split(&[0.0, 1.0]);
-        assert_eq!(e_n, -1.0);
-        assert!((e_t - 0.5).abs() < 1e-15, "{e_t}");
     }
 }

@@ -2,7 +2,12 @@
 //! and the fractions of sliding and open directions; at the end, the
 //! per-direction multiplier $\gamma$ and opening.
 
-use crate::tensor::mandel::{Dim, MandelDim, MandelVector, component_names, from_mandel};
+use crate::plasticity::{Model, State};
+use crate::tensor::mandel::{
+    Dim, MandelDim, MandelVector, component_names, from_mandel, to_tensor2,
+};
+use crate::tensor::projection::normal_tangential_parts;
+use crate::tensor::tensor2::{Tensor2, Vector};
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -64,9 +69,54 @@ impl<const D: usize, const M: usize> History<D, M>
 where
     Dim<D>: MandelDim<M>,
 {
+    /// An empty history for `model`: no steps, virgin directions.
+    /// [`drive`](super::drive) fills one; an observer of it can fill another
+    /// with [`History::push`].
+    pub fn empty(model: &Model<D, M>, name: &str) -> Self {
+        Self {
+            name: name.to_string(),
+            records: Vec::new(),
+            directions: model.directions().map(|n| n.into()).collect(),
+            gamma: vec![0.0; model.len()],
+            opening: vec![0.0; model.len()],
+        }
+    }
+
+    /// Appends a converged step and makes `state`, the per-direction state it
+    /// ends in, the history's final $\gamma$ and opening.
+    ///
+    /// # Panics
+    /// If `state` has another number of directions than the history: a
+    /// programming error (a state of another model), not a user input.
+    pub fn push(&mut self, record: Record<M>, state: &State<D>) {
+        self.records.push(record);
+        self.set_final_state(state);
+    }
+
+    /// Makes `state` the history's final per-direction $\gamma$ and opening,
+    /// without a record (as [`stream`](super::stream) keeps a history whose
+    /// records went elsewhere).
+    ///
+    /// # Panics
+    /// As [`History::push`].
+    pub fn set_final_state(&mut self, state: &State<D>) {
+        self.gamma.copy_from_slice(&state.gamma);
+        self.opening.copy_from_slice(&state.opening);
+    }
+
     /// The step history as CSV: `step,segment,eps11,…,sig11,…,iterations,substeps,residual,sliding,open`,
-    /// strains and stresses as tensor components (not Mandel-scaled).
+    /// strains and stresses as tensor components (not Mandel-scaled): the
+    /// [`History::csv_header`] and one [`History::csv_row`] per record.
     pub fn to_csv(&self) -> String {
+        let mut out = Self::csv_header();
+        for r in &self.records {
+            Self::write_csv_row(&mut out, r);
+        }
+        out
+    }
+
+    /// The header line of [`History::to_csv`], with its newline.
+    pub fn csv_header() -> String {
         let names = component_names::<D, M>();
         let mut out = String::from("step,segment");
         for prefix in ["eps", "sig"] {
@@ -75,21 +125,47 @@ where
             }
         }
         out.push_str(",iterations,substeps,residual,sliding,open\n");
-        for r in &self.records {
-            let _ = write!(out, "{},{}", r.step, r.segment);
-            for v in [&r.strain, &r.stress] {
-                for (a, x) in v.iter().enumerate() {
-                    let _ = write!(out, ",{:e}", from_mandel::<D, M>(a, *x));
-                }
-            }
-            let residual = r.residuals.last().copied().unwrap_or(0.0);
-            let _ = writeln!(
-                out,
-                ",{},{},{:e},{},{}",
-                r.iterations, r.substeps, residual, r.sliding, r.open
-            );
-        }
         out
+    }
+
+    /// The line of [`History::to_csv`] for `record`, with its newline: to
+    /// write a history as its steps converge ([`stream`](super::stream)).
+    pub fn csv_row(record: &Record<M>) -> String {
+        let mut out = String::new();
+        Self::write_csv_row(&mut out, record);
+        out
+    }
+
+    fn write_csv_row(out: &mut String, r: &Record<M>) {
+        let _ = write!(out, "{},{}", r.step, r.segment);
+        for v in [&r.strain, &r.stress] {
+            for (a, x) in v.iter().enumerate() {
+                let _ = write!(out, ",{:e}", from_mandel::<D, M>(a, *x));
+            }
+        }
+        let residual = r.residuals.last().copied().unwrap_or(0.0);
+        let _ = writeln!(
+            out,
+            ",{},{},{:e},{},{}",
+            r.iterations, r.substeps, residual, r.sliding, r.open
+        );
+    }
+
+    /// The strain tensor after the last step (tensor components; zero for a
+    /// history without steps).
+    pub fn final_strain(&self) -> Tensor2<D> {
+        self.records
+            .last()
+            .map_or_else(Tensor2::<D>::zeros, |r| to_tensor2::<D, M>(&r.strain))
+    }
+
+    /// The final strain vector $\boldsymbol\varepsilon\cdot\mathbf n$ of direction
+    /// `n` split as in eq. 29: $(\varepsilon_N, \lVert\boldsymbol\varepsilon_T\rVert)$.
+    pub fn strain_split(&self, n: &[f64; D]) -> (f64, f64) {
+        let n = Vector::<D>::from(*n);
+        let v = self.final_strain() * n;
+        let (e_n, e_t) = normal_tangential_parts(&n, &v);
+        (e_n, e_t.norm())
     }
 
     /// The final per-direction state as CSV: `n1,…,gamma,opening`.
@@ -106,5 +182,42 @@ where
             let _ = writeln!(out, "{g:e},{o:e}");
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_strain_split_is_normal_and_tangential() {
+        // ε = diag(1, −1) + 2·sym(e1⊗e2)·½: on e1, ε·n = (1, 0.5).
+        let mut strain = MandelVector::<3>::zeros();
+        strain[0] = 1.0;
+        strain[1] = -1.0;
+        strain[2] = std::f64::consts::SQRT_2 * 0.5;
+        let history = History::<2, 3> {
+            name: "one step".into(),
+            records: vec![Record {
+                step: 1,
+                segment: 1,
+                strain,
+                stress: MandelVector::<3>::zeros(),
+                iterations: 1,
+                substeps: 1,
+                residuals: Vec::new(),
+                sliding: 0.0,
+                open: 0.0,
+            }],
+            directions: Vec::new(),
+            gamma: Vec::new(),
+            opening: Vec::new(),
+        };
+        let (e_n, e_t) = history.strain_split(&[1.0, 0.0]);
+        assert_eq!(e_n, 1.0);
+        assert!((e_t - 0.5).abs() < 1e-15, "{e_t}");
+        let (e_n, e_t) = history.strain_split(&[0.0, 1.0]);
+        assert_eq!(e_n, -1.0);
+        assert!((e_t - 0.5).abs() < 1e-15, "{e_t}");
     }
 }

@@ -32,7 +32,7 @@ mod path;
 
 pub use distribution::{Distribution, DistributionError, Measure, Peak, angle_to_axis};
 pub use history::{History, Record};
-pub use newton::{DriveError, Observer, Options, drive};
+pub use newton::{DriveError, Observer, Options, OptionsError, Sink, drive, stream, stress_scale};
 pub use path::{LoadPath, PathError, Resolved, Segment, standard};
 
 #[doc(no_inline)]

@@ -1,6 +1,7 @@
 //! Newton's method on the free strain components of one step
 //! ([`newton`]), automatic step cutting ([`step_with_cuts`]), and the loop
-//! over a path ([`drive`]).
+//! over a path ([`stream`], which hands each step to a sink, and [`drive`],
+//! which keeps them in a [`History`]).
 //!
 //! In a step with target $\mathbf y$ (strain where strain controlled, stress
 //! where stress controlled) the unknown is the strain $\boldsymbol\varepsilon$; the
@@ -15,25 +16,80 @@
 //! driver stops with [`DriveError::Diverged`] (an [`Observer`] has seen the
 //! steps done). Nothing allocates per Newton iteration: the states, the
 //! residual buffer and the linear solve's storage are reused or on the stack.
+//!
+//! A step is converged only when the prescribed stresses are met in a stress
+//! scale fixed by the material and the path ([`stress_scale`]), besides the
+//! scale of the current state: the latter grows with the strain, so on its
+//! own it would accept a state that runs away from stresses it cannot carry
+//! (a mean tension on a cohesionless material).
 
 use super::history::{History, Record};
 use super::path::{LoadPath, PathError, Resolved};
 use crate::plasticity::{Model, State};
 use crate::tensor::mandel::{Dim, MandelDim, MandelMatrix, MandelVector};
 use nalgebra::{Const, DMatrix, DVector, DimMin, SMatrix, SVector};
+use std::ops::ControlFlow;
 use thiserror::Error;
 
 /// Controls of the Newton iteration.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Options {
-    /// Convergence when $\lVert\mathbf r\rVert \le$ `tolerance` × stress scale, the scale
-    /// being the largest of $\lVert\boldsymbol\sigma\rVert$, the prescribed stresses and
-    /// $\max|\mathcal C^{el}|\,\lVert\boldsymbol\varepsilon\rVert$.
+    /// Convergence when the residual on the stress-controlled components,
+    /// $\lVert\mathbf r\rVert_\infty$, is at most `tolerance` times each of two stress
+    /// scales: the path's [`stress_scale`] $S$ (fixed: the largest prescribed
+    /// stress and the smallest elastic stiffness times the largest prescribed
+    /// strain), and the current state's $\max(\lVert\boldsymbol\sigma\rVert_\infty, |\text{prescribed}|,
+    /// \max|\mathcal C^{el}|\,\lVert\boldsymbol\varepsilon\rVert_\infty)$. A finite number in $(0, 1)$.
     pub tolerance: f64,
-    /// Newton iterations allowed per (sub-)step.
+    /// Newton iterations allowed per (sub-)step, 1 to [`Options::MAX_ITERATIONS`].
     pub max_iterations: usize,
-    /// Halvings allowed per step (at most $2^{\text{max\_cuts}}$ sub-steps).
+    /// Halvings allowed per step (at most $2^{\text{max\_cuts}}$ sub-steps), at most
+    /// [`Options::MAX_CUTS`].
     pub max_cuts: u32,
+}
+
+impl Options {
+    /// The most Newton iterations per (sub-)step [`Options::check`] accepts.
+    pub const MAX_ITERATIONS: usize = 10_000;
+    /// The most halvings per step [`Options::check`] accepts: $2^{30}$ sub-steps.
+    pub const MAX_CUTS: u32 = 30;
+
+    /// Checks that the options can be used.
+    ///
+    /// # Errors
+    /// [`OptionsError`] naming the field out of its range.
+    pub fn check(&self) -> Result<(), OptionsError> {
+        if !(self.tolerance > 0.0 && self.tolerance < 1.0) {
+            return Err(OptionsError::Tolerance(self.tolerance));
+        }
+        if self.max_iterations == 0 || self.max_iterations > Self::MAX_ITERATIONS {
+            return Err(OptionsError::Iterations(self.max_iterations));
+        }
+        if self.max_cuts > Self::MAX_CUTS {
+            return Err(OptionsError::Cuts(self.max_cuts));
+        }
+        Ok(())
+    }
+}
+
+/// [`Options`] that cannot be used.
+#[derive(Debug, Clone, Copy, PartialEq, Error)]
+pub enum OptionsError {
+    /// A tolerance that is not a number in $(0, 1)$.
+    #[error("Options::tolerance is {0}; give a number between 0 and 1 (exclusive), e.g. 1e-10")]
+    Tolerance(f64),
+    /// No iterations allowed, or more than [`Options::MAX_ITERATIONS`].
+    #[error(
+        "Options::max_iterations is {0}; give 1 to {max} (Newton converges in a few when it converges)",
+        max = Options::MAX_ITERATIONS
+    )]
+    Iterations(usize),
+    /// More halvings than [`Options::MAX_CUTS`].
+    #[error(
+        "Options::max_cuts is {0}; give at most {max} (2^{max} sub-steps per step)",
+        max = Options::MAX_CUTS
+    )]
+    Cuts(u32),
 }
 
 impl Default for Options {
@@ -52,6 +108,15 @@ pub enum DriveError {
     /// The path itself is invalid.
     #[error(transparent)]
     Path(#[from] PathError),
+    /// The options are out of range (nothing is run).
+    #[error(transparent)]
+    Options(#[from] OptionsError),
+    /// The sink of [`stream`] asked to stop after `step`.
+    #[error("stopped after step {step} at the caller's request")]
+    Stopped {
+        /// The last step done (0: none).
+        step: usize,
+    },
     /// Newton's method failed at a step even after cutting it.
     #[error(
         "step {step} (segment {segment}) did not converge: relative residual {residual:e} after cutting it into {substeps} sub-steps of {iterations} Newton iterations each; the material cannot carry the prescribed stresses there (e.g. a stress-controlled component beyond the strength), or raise Options::max_cuts / max_iterations"
@@ -61,7 +126,8 @@ pub enum DriveError {
         step: usize,
         /// Its segment (1-based).
         segment: usize,
-        /// The smallest relative residual reached in the last attempt (may be NaN or ∞).
+        /// The smallest relative residual reached in the last attempt, the larger
+        /// of its values in the two scales of [`Options::tolerance`] (may be NaN or ∞).
         residual: f64,
         /// Sub-steps of the last attempt.
         substeps: usize,
@@ -106,9 +172,11 @@ fn solve<const M: usize>(j: &MandelMatrix<M>, b: &MandelVector<M>) -> Option<Man
 }
 
 /// Newton's method for one (sub-)step from the committed state `from`; the
-/// relative residual of each iteration goes into `residuals` (cleared first;
-/// its capacity of `max_iterations + 1` is never exceeded, so nothing
-/// allocates). `Err` carries the smallest residual reached.
+/// relative residual of each iteration (in the current state's scale) goes
+/// into `residuals` (cleared first; its capacity of `max_iterations + 1` is
+/// never exceeded, so nothing allocates). Converged when the residual is
+/// within the tolerance in that scale and in the path's fixed `path_scale`.
+/// `Err` carries the smallest residual reached, the larger of the two.
 #[allow(clippy::too_many_arguments)]
 fn newton<const D: usize, const M: usize>(
     model: &Model<D, M>,
@@ -117,6 +185,7 @@ fn newton<const D: usize, const M: usize>(
     guess: &MandelVector<M>,
     stress_controlled: &[bool; M],
     target: &MandelVector<M>,
+    path_scale: f64,
     options: &Options,
     residuals: &mut Vec<f64>,
 ) -> Result<Solved<M>, f64>
@@ -154,8 +223,14 @@ where
         if !rel.is_finite() {
             return Err(rel);
         }
-        best = best.min(rel);
-        if rel <= options.tolerance {
+        let met = if path_scale > 0.0 {
+            r.amax() / path_scale
+        } else {
+            r.amax()
+        };
+        let worst = rel.max(met);
+        best = best.min(worst);
+        if worst <= options.tolerance {
             return Ok(Solved {
                 eps,
                 sigma,
@@ -177,6 +252,34 @@ where
         }
     }
     Err(best)
+}
+
+/// [`stress_scale`] of resolved `segments`, `stiffness` being the smallest
+/// eigenvalue of the elastic tangent.
+fn path_scale<const M: usize>(segments: &[Resolved<M>], stiffness: f64) -> f64 {
+    let (mut stress, mut strain) = (0.0f64, 0.0f64);
+    for seg in segments {
+        for a in 0..M {
+            let v = seg.target[a].abs();
+            if seg.stress_controlled[a] {
+                stress = stress.max(v);
+            } else {
+                strain = strain.max(v);
+            }
+        }
+    }
+    stress.max(stiffness.max(0.0) * strain)
+}
+
+/// The smallest eigenvalue of the model's elastic tangent: the least stress
+/// per unit strain the material point answers with.
+fn least_stiffness<const D: usize, const M: usize>(model: &Model<D, M>) -> f64
+where
+    Dim<D>: MandelDim<M>,
+{
+    DMatrix::from_column_slice(M, M, model.elastic_tangent().as_slice())
+        .symmetric_eigenvalues()
+        .min()
 }
 
 /// The driver's material point between steps: the committed per-direction
@@ -230,6 +333,7 @@ fn step_with_cuts<const D: usize, const M: usize>(
     seg: &Resolved<M>,
     target: &MandelVector<M>,
     increment: &MandelVector<M>,
+    path_scale: f64,
     options: &Options,
 ) -> Result<Converged, Failed>
 where
@@ -253,6 +357,7 @@ where
                 &guess,
                 &seg.stress_controlled,
                 &t,
+                path_scale,
                 options,
                 &mut point.residuals,
             ) {
@@ -279,8 +384,9 @@ where
         if cuts == options.max_cuts {
             return Err(Failed { residual, substeps });
         }
+        // At most Options::MAX_CUTS (checked): no overflow.
         cuts += 1;
-        substeps *= 2;
+        substeps = substeps.saturating_mul(2);
     }
 }
 
@@ -288,27 +394,52 @@ where
 /// record and the per-direction state the step ends in.
 pub type Observer<'a, const D: usize, const M: usize> = &'a mut dyn FnMut(&Record<M>, &State<D>);
 
-/// Runs `path` on `model` from the virgin state and returns its [`History`]:
-/// the one entry point of the driver (`mohr drive`, the §4.3 study, the
-/// report). `observer`, if given, is called after each converged step with
-/// its record and the per-direction state it ends in, e.g. to advance a
-/// progress bar over [`LoadPath::steps`] or, with [`History::push`], to keep
-/// the steps done before a failure.
+/// The per-step sink of [`stream`]: called with each converged step's record
+/// and the per-direction state the step ends in; [`ControlFlow::Break`] stops
+/// the run (with [`DriveError::Stopped`]).
+pub type Sink<'a, const D: usize, const M: usize> =
+    &'a mut dyn FnMut(&Record<M>, &State<D>) -> ControlFlow<()>;
+
+/// The stress scale $S$ of [`Options::tolerance`] for `path` on `model`: the
+/// largest prescribed stress and the smallest eigenvalue of the elastic
+/// tangent times the largest prescribed strain (Mandel components, over all
+/// segments). It depends on the material and the path, never on the
+/// solution: on `Ok` of [`drive`] every stress-controlled component is met
+/// to `tolerance` × $S$.
 ///
 /// # Errors
-/// [`DriveError::Path`] for an invalid path (nothing is run),
-/// [`DriveError::Diverged`] naming the step that could not be solved (the
-/// observer has seen every step before it).
-pub fn drive<const D: usize, const M: usize>(
+/// [`PathError`] for an invalid path.
+pub fn stress_scale<const D: usize, const M: usize>(
+    model: &Model<D, M>,
+    path: &LoadPath,
+) -> Result<f64, PathError>
+where
+    Dim<D>: MandelDim<M>,
+{
+    Ok(path_scale(&path.resolve::<D, M>()?, least_stiffness(model)))
+}
+
+/// Runs `path` on `model` from the virgin state, handing each converged step
+/// to `sink` as it converges instead of keeping it: memory stays bounded
+/// whatever the number of steps (`mohr drive` streams its CSV this way).
+/// Returns the [`History`] of the final per-direction state without its
+/// records (they went to `sink`). [`drive`] is this with a sink that keeps
+/// the records; the steps are bit for bit the same.
+///
+/// # Errors
+/// As [`drive`], and [`DriveError::Stopped`] when `sink` breaks.
+pub fn stream<const D: usize, const M: usize>(
     model: &Model<D, M>,
     path: &LoadPath,
     options: &Options,
-    mut observer: Option<Observer<'_, D, M>>,
+    sink: Sink<'_, D, M>,
 ) -> Result<History<D, M>, DriveError>
 where
     Dim<D>: MandelDim<M>,
 {
+    options.check()?;
     let segments = path.resolve::<D, M>()?;
+    let scale = path_scale(&segments, least_stiffness(model));
     let mut history = History::empty(model, &path.name);
     let mut point = Point {
         committed: model.initial_state(),
@@ -329,7 +460,7 @@ where
             step += 1;
             let target = start + (seg.target - start) * (k as f64 / seg.steps as f64);
             let eps0 = point.eps;
-            match step_with_cuts(model, &mut point, seg, &target, &increment, options) {
+            match step_with_cuts(model, &mut point, seg, &target, &increment, scale, options) {
                 Ok(Converged {
                     iterations,
                     substeps,
@@ -347,10 +478,10 @@ where
                         sliding,
                         open,
                     };
-                    if let Some(observe) = observer.as_deref_mut() {
-                        observe(&record, &point.committed);
+                    history.set_final_state(&point.committed);
+                    if sink(&record, &point.committed).is_break() {
+                        return Err(DriveError::Stopped { step });
                     }
-                    history.push(record, &point.committed);
                 }
                 Err(Failed { residual, substeps }) => {
                     return Err(DriveError::Diverged {
@@ -367,34 +498,46 @@ where
     Ok(history)
 }
 
-impl<const D: usize, const M: usize> History<D, M>
+/// Runs `path` on `model` from the virgin state and returns its [`History`]:
+/// the one entry point of the driver (`mohr drive`, the §4.3 study, the
+/// report; [`stream`] is the same run without keeping the records). `observer`, if given, is called after each converged step with
+/// its record and the per-direction state it ends in, e.g. to advance a
+/// progress bar over [`LoadPath::steps`] or, with [`History::push`], to keep
+/// the steps done before a failure.
+///
+/// # Contract
+/// `Ok` means every step converged: each strain-controlled component equals
+/// its target, and each stress-controlled one is met to
+/// [`Options::tolerance`] × [`stress_scale`], a scale fixed by the material
+/// and the path (so a state that runs away from stresses it cannot carry is
+/// never accepted). Anything else is an `Err`; no partial `Ok`.
+///
+/// # Errors
+/// [`DriveError::Options`] for options out of range and [`DriveError::Path`]
+/// for an invalid path (nothing is run); [`DriveError::Diverged`] naming the
+/// step that could not be solved even after cutting it — among others when
+/// the material cannot carry the prescribed stresses there, e.g. a mean
+/// tension on a cohesionless material — (the observer has seen every step
+/// before it).
+pub fn drive<const D: usize, const M: usize>(
+    model: &Model<D, M>,
+    path: &LoadPath,
+    options: &Options,
+    mut observer: Option<Observer<'_, D, M>>,
+) -> Result<History<D, M>, DriveError>
 where
     Dim<D>: MandelDim<M>,
 {
-    /// An empty history for `model`: no steps, virgin directions. [`drive`]
-    /// fills one; an observer of [`drive`] can fill another with
-    /// [`History::push`].
-    pub fn empty(model: &Model<D, M>, name: &str) -> Self {
-        Self {
-            name: name.to_string(),
-            records: Vec::new(),
-            directions: model.directions().map(|n| n.into()).collect(),
-            gamma: vec![0.0; model.len()],
-            opening: vec![0.0; model.len()],
+    let mut records = Vec::new();
+    let mut history = stream(model, path, options, &mut |record, state| {
+        if let Some(observe) = observer.as_deref_mut() {
+            observe(record, state);
         }
-    }
-
-    /// Appends a converged step and makes `state`, the per-direction state it
-    /// ends in, the history's final $\gamma$ and opening.
-    ///
-    /// # Panics
-    /// If `state` has another number of directions than the history: a
-    /// programming error (a state of another model), not a user input.
-    pub fn push(&mut self, record: Record<M>, state: &State<D>) {
-        self.records.push(record);
-        self.gamma.copy_from_slice(&state.gamma);
-        self.opening.copy_from_slice(&state.opening);
-    }
+        records.push(record.clone());
+        ControlFlow::Continue(())
+    })?;
+    history.records = records;
+    Ok(history)
 }
 
 #[cfg(test)]

@@ -146,9 +146,11 @@ impl LoadPath {
         toml::to_string(self).unwrap_or_default()
     }
 
-    /// Total number of steps.
+    /// Total number of steps (`usize::MAX` if that many or more: never overflows).
     pub fn steps(&self) -> usize {
-        self.segments.iter().map(|s| s.steps).sum()
+        self.segments
+            .iter()
+            .fold(0usize, |n, s| n.saturating_add(s.steps))
     }
 
     /// Checks the path for dimension `D` and resolves it to Mandel components.

@@ -3,7 +3,10 @@
 //! steps is measured by `mohr_verify::evidence::newton` and asserted in
 //! `verify/tests/spec/evidence.rs` (and printed by the report).
 
-use mohr_core::driver::{DriveError, History, LoadPath, Options, PathError, drive, standard};
+use mohr_core::driver::{
+    DriveError, History, LoadPath, Options, OptionsError, PathError, Segment, drive, standard,
+    stream, stress_scale,
+};
 use mohr_core::plasticity::{Flow, Model, Model3};
 use mohr_core::tensor::mandel::from_mandel;
 use mohr_core::{Material, Vector};
@@ -264,4 +267,244 @@ fn impossible_stress_ends_in_a_typed_error_after_cutting() {
         }
         other => panic!("{other:?}"),
     }
+}
+
+fn on_rule(material: Material, rule: &str) -> Model3 {
+    let rule = mohr_quadrature::sphere(rule).unwrap();
+    Model::microplane_on_rule(rule.directions().unwrap(), material.law().unwrap()).unwrap()
+}
+
+fn one_segment(steps: usize, strain: &[(&str, f64)], stress: &[(&str, f64)]) -> LoadPath {
+    let map = |v: &[(&str, f64)]| v.iter().map(|&(k, x)| (k.to_string(), x)).collect();
+    LoadPath {
+        name: "one segment".into(),
+        segments: vec![Segment {
+            steps,
+            strain: map(strain),
+            stress: map(stress),
+        }],
+    }
+}
+
+/// Every stress-controlled component of every record within `tolerance` ×
+/// [`stress_scale`], the scale that cannot grow with the solution.
+fn assert_prescribed_stresses_met(m: &Model3, path: &LoadPath, h: &History<3, 6>) {
+    let resolved = path.resolve::<3, 6>().unwrap();
+    let bound = Options::default().tolerance * stress_scale(m, path).unwrap();
+    let mut at = 0;
+    for seg in &resolved {
+        let start = if at == 0 {
+            mohr_core::tensor::mandel::MandelVector::<6>::zeros()
+        } else {
+            h.records[at - 1].stress
+        };
+        for k in 1..=seg.steps {
+            let r = &h.records[at];
+            for a in (0..6).filter(|&a| seg.stress_controlled[a]) {
+                let want = start[a] + (seg.target[a] - start[a]) * (k as f64 / seg.steps as f64);
+                assert!(
+                    (r.stress[a] - want).abs() <= bound,
+                    "step {}: σ[{a}] = {} where {want} is prescribed (bound {bound:e})",
+                    r.step,
+                    r.stress[a]
+                );
+            }
+            at += 1;
+        }
+    }
+    assert_eq!(at, h.records.len());
+}
+
+/// Issue 10, finding 1: a cohesionless material pulled to a hydrostatic
+/// tension of +1 from the virgin state used to end with exit 0, "20 steps",
+/// a residual of 2e-16, a compressive stress and strains near 1e11 (the
+/// residual was measured against $\max|\mathcal C|\,\lVert\boldsymbol\varepsilon\rVert$, which
+/// grows as the strain runs away). It must be the typed error.
+#[test]
+fn a_mean_tension_on_a_cohesionless_material_is_an_error_not_a_runaway() {
+    let m = on_rule(Material::new(30000.0, 0.2, 30.0), "bazant-oh:21");
+    let path = one_segment(
+        20,
+        &[],
+        &[
+            ("11", 1.0),
+            ("22", 1.0),
+            ("33", 1.0),
+            ("23", 0.0),
+            ("13", 0.0),
+            ("12", 0.0),
+        ],
+    );
+    match drive(&m, &path, &Options::default(), None) {
+        Err(DriveError::Diverged { step, residual, .. }) => {
+            assert_eq!(step, 1);
+            assert!(residual.is_nan() || residual > Options::default().tolerance);
+        }
+        Ok(h) => panic!(
+            "exit 0 with final stress {:?}",
+            h.records.last().map(|r| r.stress)
+        ),
+        Err(e) => panic!("{e}"),
+    }
+}
+
+/// Issue 10, finding 1, second case: at ν = -0.9999999999 the largest
+/// elastic stiffness is ~1e14, and the uniaxial path used to end with σ22 =
+/// -1.7 where 0 is prescribed (relative to 1e14 × strain, a small residual).
+/// Now either every prescribed stress is met in the path's scale, or the
+/// run is an error.
+#[test]
+fn near_nu_minus_one_the_prescribed_lateral_stress_is_met_or_the_run_fails() {
+    let m = on_rule(Material::new(30000.0, -0.9999999999, 30.0), "bazant-oh:21");
+    let path = standard::plane_strain_uniaxial_compression(-2e-3, 20, 0);
+    match drive(&m, &path, &Options::default(), None) {
+        Ok(h) => assert_prescribed_stresses_met(&m, &path, &h),
+        Err(DriveError::Diverged { .. }) => {}
+        Err(e) => panic!("{e}"),
+    }
+}
+
+#[test]
+fn the_shipped_kinds_of_path_meet_their_prescribed_stresses_in_the_fixed_scale() {
+    let m = model(Flow::NonAssociated, 0.0);
+    for path in [
+        standard::plane_strain_uniaxial_compression(-2e-3, 20, 1),
+        standard::triaxial_compression(10.0, -2e-3, 10, 1),
+    ] {
+        let h = drive(&m, &path, &Options::default(), None).unwrap();
+        assert_prescribed_stresses_met(&m, &path, &h);
+    }
+}
+
+/// Issue 10, finding 2: `max_iterations: 0` or a large `max_cuts` used to
+/// return `Ok` with all-zero records (the sub-step count wrapped to 0).
+#[test]
+fn options_out_of_range_are_typed_errors() {
+    let m = model(Flow::NonAssociated, 0.0);
+    let path = standard::triaxial_compression(1.0, -1e-3, 5, 0);
+    let with = |o: Options| drive(&m, &path, &o, None).map(|h| h.records.len());
+    let d = Options::default();
+    for (options, want) in [
+        (
+            Options {
+                max_iterations: 0,
+                ..d
+            },
+            OptionsError::Iterations(0),
+        ),
+        (
+            Options {
+                max_iterations: usize::MAX,
+                ..d
+            },
+            OptionsError::Iterations(usize::MAX),
+        ),
+        (Options { max_cuts: 64, ..d }, OptionsError::Cuts(64)),
+        (
+            Options {
+                max_cuts: u32::MAX,
+                ..d
+            },
+            OptionsError::Cuts(u32::MAX),
+        ),
+        (
+            Options {
+                tolerance: 0.0,
+                ..d
+            },
+            OptionsError::Tolerance(0.0),
+        ),
+        (
+            Options {
+                tolerance: -1e-10,
+                ..d
+            },
+            OptionsError::Tolerance(-1e-10),
+        ),
+        (
+            Options {
+                tolerance: 1.0,
+                ..d
+            },
+            OptionsError::Tolerance(1.0),
+        ),
+    ] {
+        assert_eq!(with(options), Err(DriveError::Options(want)), "{options:?}");
+        assert!(
+            DriveError::Options(want)
+                .to_string()
+                .starts_with("Options::"),
+            "{want}"
+        );
+    }
+    let nan = Options {
+        tolerance: f64::NAN,
+        ..d
+    };
+    assert!(matches!(
+        with(nan),
+        Err(DriveError::Options(OptionsError::Tolerance(t))) if t.is_nan()
+    ));
+    // The largest number of cuts allowed runs (cuts are only used on failure).
+    let most = Options {
+        max_cuts: Options::MAX_CUTS,
+        ..d
+    };
+    assert_eq!(with(most), Ok(path.steps()));
+}
+
+/// A path whose steps add up past `usize::MAX` counts `usize::MAX` steps.
+#[test]
+fn the_step_count_saturates() {
+    let mut path = standard::confined_simple_shear(1e-3, usize::MAX / 2 + 1, 0);
+    path.segments.push(path.segments[0].clone());
+    assert_eq!(path.steps(), usize::MAX);
+}
+
+/// [`stream`] hands over the steps [`drive`] keeps, bit for bit, and stops
+/// when its sink says so.
+#[test]
+fn stream_gives_the_records_of_drive_and_stops_on_request() {
+    let m = model(Flow::NonAssociated, 0.0);
+    let path = standard::triaxial_compression(10.0, -2e-3, 10, 1);
+    let kept = drive(&m, &path, &Options::default(), None).unwrap();
+    let mut streamed = Vec::new();
+    let end = stream(&m, &path, &Options::default(), &mut |r, _| {
+        streamed.push(r.clone());
+        std::ops::ControlFlow::Continue(())
+    })
+    .unwrap();
+    assert!(end.records.is_empty());
+    assert_eq!(streamed, kept.records);
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&end.gamma), bits(&kept.gamma));
+    assert_eq!(bits(&end.opening), bits(&kept.opening));
+    let mut seen = 0;
+    let stopped = stream(&m, &path, &Options::default(), &mut |_, _| {
+        seen += 1;
+        if seen == 3 {
+            std::ops::ControlFlow::Break(())
+        } else {
+            std::ops::ControlFlow::Continue(())
+        }
+    });
+    assert_eq!(stopped.unwrap_err(), DriveError::Stopped { step: 3 });
+}
+
+/// The CSV written row by row is the CSV of the history.
+#[test]
+fn csv_rows_make_the_csv() {
+    let m = model(Flow::NonAssociated, 0.0);
+    let h = drive(
+        &m,
+        &standard::plane_strain_uniaxial_compression(-1e-3, 5, 0),
+        &Options::default(),
+        None,
+    )
+    .unwrap();
+    let mut csv = History::<3, 6>::csv_header();
+    for r in &h.records {
+        csv.push_str(&History::<3, 6>::csv_row(r));
+    }
+    assert_eq!(csv, h.to_csv());
 }
