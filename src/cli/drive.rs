@@ -24,19 +24,37 @@
 //! ```
 //!
 //! Microplanes in 3-D (eqs. 59–68) with moduli $C_N$, $C_T$ from $(E, \nu)$ by
-//! eq. 44: the `[material]` table is a [`mohr_core::Material`], which builds the law. Writes `STEM.history.csv` ([`mohr_core::driver::History::to_csv`])
-//! and `STEM.directions.csv` (final γ and opening per direction) into the
-//! output directory, each through a temporary file renamed over the target.
+//! eq. 44: the `[material]` table is a [`mohr_core::Material`], which builds the law.
+//!
+//! Outputs, in the output directory (checked before anything is computed):
+//! - exit 0: `STEM.history.csv` ([`mohr_core::driver::History::to_csv`]) and
+//!   `STEM.directions.csv` (final γ and opening per direction), both
+//!   replaced together — each is written in full to a temporary file first,
+//!   and only then are both renamed over their targets. The history is
+//!   streamed to its temporary file as the steps converge, so memory does
+//!   not grow with the number of steps ([`mohr_core::driver::stream`]).
+//! - a step that does not converge (exit 1), or SIGINT / SIGTERM (exit 130):
+//!   the steps done go to `STEM.incomplete.history.csv` and
+//!   `STEM.incomplete.directions.csv`; a `STEM.history.csv` of an earlier run
+//!   is left as it was, and no temporary file is left behind.
+//! - paths of more than [`MAX_STEPS`] steps are refused (exit 2) unless
+//!   `--allow-large` is given.
 
 use super::Failure;
 use mohr_core::Material;
-use mohr_core::driver::{DriveError, History, LoadPath, Options, Segment, drive};
+use mohr_core::driver::{
+    Distribution, DriveError, History, LoadPath, Measure, Options, Record, Segment, stream,
+};
 use mohr_core::plasticity::{Law, Model};
 use mohr_core::tensor::mandel::{component_names, from_mandel};
 use mohr_quadrature::registry;
 use serde::Deserialize;
-use std::io::IsTerminal;
+use std::fs::File;
+use std::io::{BufWriter, IsTerminal, Write};
+use std::ops::ControlFlow;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Arguments of `mohr drive`.
 #[derive(Debug, clap::Args)]
@@ -49,6 +67,9 @@ pub struct Args {
     /// Output directory (created if missing) for STEM.history.csv and STEM.directions.csv.
     #[arg(long, default_value = ".")]
     out: PathBuf,
+    /// Run paths of more than 1000000 steps (a history of more than about 220 MB).
+    #[arg(long)]
+    allow_large: bool,
 }
 
 /// Rule used when neither `--rule` nor the file names one: the paper's 42
@@ -57,6 +78,14 @@ const DEFAULT_RULE: &str = "bazant-oh:21";
 
 /// Paths with at least this many steps show a progress bar on a terminal.
 const LONG_PATH: usize = 500;
+
+/// Paths of more steps are refused without `--allow-large`: a typo in
+/// `steps` would otherwise fill the disk (and run for hours).
+pub const MAX_STEPS: usize = 1_000_000;
+
+/// Bytes of a typical line of the history CSV, for the size in the message
+/// of [`MAX_STEPS`].
+const ROW_BYTES: usize = 220;
 
 /// The whole input file: the load path, the rule and the `[material]` table
 /// ([`Material`]).
@@ -92,34 +121,151 @@ fn law(file: &Path, m: &Material) -> Result<Law, Failure> {
         .map_err(|e| Failure::usage(format!("{}: material.{}: {e}", file.display(), e.field())))
 }
 
-/// Writes `contents` to `dir/name` through a temporary file renamed over it.
-fn write_atomically(dir: &Path, name: &str, contents: &str) -> Result<PathBuf, Failure> {
-    let target = dir.join(name);
-    crate::write_atomically(&target, contents)
-        .map_err(|e| Failure::runtime(format!("cannot write {}: {e}", target.display())))?;
-    Ok(target)
+/// The rule on the sphere named `name`; a rule on the circle is named as such.
+fn sphere_rule(
+    name: &str,
+    origin: &str,
+) -> Result<std::borrow::Cow<'static, mohr_quadrature::Rule<3>>, Failure> {
+    registry::sphere(name).map_err(|e| {
+        if registry::circle(name).is_ok() {
+            Failure::usage(format!(
+                "{origin} {name}: a rule on the circle (2-D), but `mohr drive` runs a 3-D material point; give a rule on the sphere, e.g. {DEFAULT_RULE} or lebedev:59 (`mohr rules list`)"
+            ))
+        } else {
+            Failure::usage(format!("{origin} {name}: {e}"))
+        }
+    })
 }
 
-/// Writes both CSV files; returns their paths.
-fn write_outputs(dir: &Path, stem: &str, h: &History<3, 6>) -> Result<[PathBuf; 2], Failure> {
+/// The output directory, created if missing; refused if it is not a
+/// directory, or if one of the files of `stem` there is a directory (it
+/// could not be replaced, and the other file would be alone).
+fn output_dir(dir: &Path, stem: &str) -> Result<(), Failure> {
+    if dir.exists() && !dir.is_dir() {
+        return Err(Failure::usage(format!(
+            "--out {}: not a directory; give a directory (created if missing)",
+            dir.display()
+        )));
+    }
+    for infix in ["", ".incomplete"] {
+        for kind in ["history", "directions"] {
+            let target = dir.join(format!("{stem}{infix}.{kind}.csv"));
+            if target.is_dir() {
+                return Err(Failure::usage(format!(
+                    "{}: a directory, where the run would write a file; move it away or give another --out",
+                    target.display()
+                )));
+            }
+        }
+    }
     std::fs::create_dir_all(dir)
-        .map_err(|e| Failure::runtime(format!("cannot create {}: {e}", dir.display())))?;
-    Ok([
-        write_atomically(dir, &format!("{stem}.history.csv"), &h.to_csv())?,
-        write_atomically(dir, &format!("{stem}.directions.csv"), &h.directions_csv())?,
-    ])
+        .map_err(|e| Failure::runtime(format!("cannot create {}: {e}", dir.display())))
+}
+
+/// A file being written under a temporary name beside its target; removed
+/// on drop unless renamed.
+struct Temporary {
+    path: PathBuf,
+    kept: bool,
+}
+
+impl Temporary {
+    /// The temporary of `dir/name`: `dir/.name.tmp`.
+    fn new(dir: &Path, name: &str) -> Self {
+        Self {
+            path: dir.join(format!(".{name}.tmp")),
+            kept: false,
+        }
+    }
+
+    fn create(&self) -> Result<BufWriter<File>, Failure> {
+        File::create(&self.path)
+            .map(BufWriter::new)
+            .map_err(|e| self.failure(&e))
+    }
+
+    fn failure(&self, e: &std::io::Error) -> Failure {
+        Failure::runtime(format!("cannot write {}: {e}", self.path.display()))
+    }
+
+    /// Renames the temporary to `target`.
+    fn rename(mut self, target: &Path) -> Result<(), Failure> {
+        std::fs::rename(&self.path, target)
+            .map_err(|e| Failure::runtime(format!("cannot write {}: {e}", target.display())))?;
+        self.kept = true;
+        Ok(())
+    }
+}
+
+impl Drop for Temporary {
+    fn drop(&mut self) {
+        if !self.kept {
+            let _ = std::fs::remove_file(&self.path);
+        }
+    }
+}
+
+/// Flushes `file` to disk.
+fn finish(file: BufWriter<File>, tmp: &Temporary) -> Result<(), Failure> {
+    file.into_inner()
+        .map_err(|e| tmp.failure(e.error()))?
+        .sync_all()
+        .map_err(|e| tmp.failure(&e))
+}
+
+/// Writes the two files of a run, `STEM{infix}.history.csv` from the
+/// temporary history `tmp` and `STEM{infix}.directions.csv` from `last`:
+/// both complete under temporary names before either is renamed over its
+/// target. Returns the two paths.
+fn publish(
+    dir: &Path,
+    stem: &str,
+    infix: &str,
+    history: (BufWriter<File>, Temporary),
+    last: &History<3, 6>,
+) -> Result<[PathBuf; 2], Failure> {
+    let (file, tmp) = history;
+    finish(file, &tmp)?;
+    let names = [
+        format!("{stem}{infix}.history.csv"),
+        format!("{stem}{infix}.directions.csv"),
+    ];
+    let dirs = Temporary::new(dir, &names[1]);
+    let mut file = dirs.create()?;
+    file.write_all(last.directions_csv().as_bytes())
+        .map_err(|e| dirs.failure(&e))?;
+    finish(file, &dirs)?;
+    let targets = names.map(|n| dir.join(n));
+    tmp.rename(&targets[0])?;
+    dirs.rename(&targets[1])?;
+    Ok(targets)
+}
+
+/// What the sink saw: steps, their Newton iterations, the last record and
+/// the state it ends in.
+struct Seen {
+    steps: usize,
+    iterations: usize,
+    last: Option<Record<6>>,
+    state: History<3, 6>,
 }
 
 /// One line: steps, iterations, final stress, fractions, largest γ.
-fn summary(h: &History<3, 6>, rule: &str, files: &[PathBuf; 2]) -> String {
-    let steps = h.records.len();
-    let iterations: usize = h.records.iter().map(|r| r.iterations).sum();
+fn summary(
+    seen: &Seen,
+    rule: &mohr_quadrature::Rule<3>,
+    rule_name: &str,
+    files: &[PathBuf; 2],
+) -> String {
+    let h = &seen.state;
     let mut line = format!(
-        "{}: {steps} steps, {iterations} Newton iterations, rule {rule} ({} directions)",
+        "{}: {} steps, {} Newton iterations, rule {rule_name} ({} directions)",
         h.name,
+        seen.steps,
+        seen.iterations,
         h.directions.len()
     );
-    if let Some(last) = h.records.last() {
+    if let Some(last) = &seen.last {
         let names = component_names::<3, 6>();
         let sigma: Vec<String> = (0..6)
             .map(|a| {
@@ -137,19 +283,12 @@ fn summary(h: &History<3, 6>, rule: &str, files: &[PathBuf; 2]) -> String {
             100.0 * last.open
         ));
     }
-    let peak = h
-        .gamma
-        .iter()
-        .enumerate()
-        .fold(None::<(usize, f64)>, |best, (i, &g)| match best {
-            Some((_, b)) if b >= g => best,
-            _ => Some((i, g)),
-        });
-    if let Some((i, g)) = peak {
-        let n = h.directions[i];
+    if let Ok(d) = Distribution::new(h, rule) {
+        let peak = d.peak(Measure::Sliding);
+        let n = peak.direction;
         line.push_str(&format!(
-            "; max γ {g:.3e} at n = ({:.3}, {:.3}, {:.3})",
-            n[0], n[1], n[2]
+            "; max γ {:.3e} at n = ({:.3}, {:.3}, {:.3})",
+            peak.value, n[0], n[1], n[2]
         ));
     }
     line.push_str(&format!(
@@ -160,7 +299,7 @@ fn summary(h: &History<3, 6>, rule: &str, files: &[PathBuf; 2]) -> String {
     line
 }
 
-/// Runs the path and writes the history.
+/// Runs the path, streaming the history to its file, and writes the outputs.
 pub fn run(args: &Args) -> Result<(), Failure> {
     let file = &args.path;
     let text = std::fs::read_to_string(file)
@@ -172,8 +311,7 @@ pub fn run(args: &Args) -> Result<(), Failure> {
         (None, Some(r)) => (r.clone(), format!("{}: rule", file.display())),
         (None, None) => (DEFAULT_RULE.to_string(), "default rule".to_string()),
     };
-    let rule = registry::sphere(&rule_name)
-        .map_err(|e| Failure::usage(format!("{origin} {rule_name}: {e}")))?;
+    let rule = sphere_rule(&rule_name, &origin)?;
     let points = rule.directions().unwrap_or(&rule);
     let model = Model::microplane_on_rule(points, law)
         .map_err(|e| Failure::usage(format!("{origin} {rule_name}: {e}")))?;
@@ -183,41 +321,103 @@ pub fn run(args: &Args) -> Result<(), Failure> {
     };
     path.resolve::<3, 6>()
         .map_err(|e| Failure::usage(format!("{}: {e}", file.display())))?;
+    let steps = path.steps();
+    if steps > MAX_STEPS && !args.allow_large {
+        return Err(Failure::usage(format!(
+            "{}: the path has {steps} steps, whose history would take about {} MB (the limit is {MAX_STEPS} steps, about {} MB); check `steps` for a typo, or pass --allow-large",
+            file.display(),
+            steps.saturating_mul(ROW_BYTES) / 1_000_000,
+            MAX_STEPS * ROW_BYTES / 1_000_000
+        )));
+    }
     let stem = file
         .file_stem()
         .map_or_else(|| "drive".to_string(), |s| s.to_string_lossy().into_owned());
+    let dir = args.out.as_path();
+    output_dir(dir, &stem)?;
 
-    let bar = (path.steps() >= LONG_PATH && std::io::stderr().is_terminal()).then(|| {
-        let bar = indicatif::ProgressBar::new(path.steps() as u64);
+    let tmp = Temporary::new(dir, &format!("{stem}.history.csv"));
+    let mut csv = tmp.create()?;
+    let interrupted = on_signal(&tmp.path);
+    let bar = (steps >= LONG_PATH && std::io::stderr().is_terminal()).then(|| {
+        let bar = indicatif::ProgressBar::new(steps as u64);
         bar.set_message(path.name.clone());
         bar
     });
-    // The steps done, kept through the observer so that a failure still writes them.
-    let mut history = History::empty(&model, &path.name);
-    let outcome = drive(
-        &model,
-        &path,
-        &Options::default(),
-        Some(&mut |record, state| {
-            history.push(record.clone(), state);
+    let mut seen = Seen {
+        steps: 0,
+        iterations: 0,
+        last: None,
+        state: History::empty(&model, &path.name),
+    };
+    let mut written = csv.write_all(History::<3, 6>::csv_header().as_bytes());
+    let outcome = if written.is_err() {
+        Ok(History::empty(&model, &path.name))
+    } else {
+        stream(&model, &path, &Options::default(), &mut |record, state| {
+            written = csv.write_all(History::<3, 6>::csv_row(record).as_bytes());
+            seen.steps += 1;
+            seen.iterations += record.iterations;
+            seen.state.set_final_state(state);
+            seen.last = Some(record.clone());
             if let Some(bar) = &bar {
                 bar.inc(1);
             }
-        }),
-    );
+            if written.is_err() || interrupted.load(Ordering::SeqCst) {
+                ControlFlow::Break(())
+            } else {
+                ControlFlow::Continue(())
+            }
+        })
+    };
     if let Some(bar) = bar {
         bar.finish_and_clear();
     }
-    let files = write_outputs(&args.out, &stem, &history)?;
-    match outcome {
-        Ok(_) => super::print_out(&summary(&history, &rule_name, &files)),
-        Err(e @ DriveError::Diverged { .. }) => Err(Failure::runtime(format!(
-            "{}: {e}; the {} steps done are in {} and {}",
-            file.display(),
-            history.records.len(),
-            files[0].display(),
-            files[1].display()
-        ))),
-        Err(e @ DriveError::Path(_)) => Err(Failure::usage(format!("{}: {e}", file.display()))),
+    if let Err(e) = written {
+        return Err(tmp.failure(&e));
     }
+    match outcome {
+        Ok(_) => {
+            let files = publish(dir, &stem, "", (csv, tmp), &seen.state)?;
+            super::print_out(&summary(&seen, points, &rule_name, &files))
+        }
+        Err(e @ DriveError::Diverged { .. }) => {
+            let files = publish(dir, &stem, ".incomplete", (csv, tmp), &seen.state)?;
+            Err(Failure::runtime(format!(
+                "{}: {e}; the {} steps done are in {} and {} (an earlier {stem}.history.csv is left as it was)",
+                file.display(),
+                seen.steps,
+                files[0].display(),
+                files[1].display()
+            )))
+        }
+        Err(DriveError::Stopped { step }) => {
+            let files = publish(dir, &stem, ".incomplete", (csv, tmp), &seen.state)?;
+            Err(Failure::interrupted(format!(
+                "{}: interrupted after step {step} of {steps}; the steps done are in {} and {} (an earlier {stem}.history.csv is left as it was)",
+                file.display(),
+                files[0].display(),
+                files[1].display()
+            )))
+        }
+        Err(e @ (DriveError::Path(_) | DriveError::Options(_))) => {
+            Err(Failure::usage(format!("{}: {e}", file.display())))
+        }
+    }
+}
+
+/// Catches SIGINT and SIGTERM (and SIGHUP): the first sets the returned flag,
+/// on which the run stops after the step in progress and keeps the steps
+/// done; a second one removes the temporary `tmp` and exits at once (130).
+/// Without a handler (one was set already) the flag stays false.
+fn on_signal(tmp: &Path) -> Arc<AtomicBool> {
+    let flag = Arc::new(AtomicBool::new(false));
+    let (seen, tmp) = (Arc::clone(&flag), tmp.to_path_buf());
+    let _ = ctrlc::set_handler(move || {
+        if seen.swap(true, Ordering::SeqCst) {
+            let _ = std::fs::remove_file(&tmp);
+            std::process::exit(130);
+        }
+    });
+    flag
 }

@@ -61,7 +61,8 @@ pub enum Command {
 /// A failure to report: exit code and one-line message.
 #[derive(Debug)]
 pub struct Failure {
-    /// 2 for bad arguments or input, 1 for a failure while running.
+    /// 2 for bad arguments or input, 1 for a failure while running, 130 for
+    /// a run stopped by SIGINT or SIGTERM.
     pub code: u8,
     /// The message, one line.
     pub message: String,
@@ -80,6 +81,15 @@ impl Failure {
     pub fn runtime(message: impl Into<String>) -> Self {
         Self {
             code: 1,
+            message: message.into(),
+        }
+    }
+
+    /// A run stopped by SIGINT or SIGTERM (exit code 130, as a shell reports
+    /// a process ended by SIGINT).
+    pub fn interrupted(message: impl Into<String>) -> Self {
+        Self {
+            code: 130,
             message: message.into(),
         }
     }

@@ -60,13 +60,8 @@ fn uniaxial_compression_file_writes_history_and_directions_equal_to_the_library_
     assert_eq!(column(&dirs, "gamma"), case.distribution.gamma);
     assert_eq!(column(&dirs, "opening"), case.distribution.opening);
     // Nothing but the two files: no temporary left behind.
-    let mut names: Vec<String> = fs::read_dir(&out)
-        .expect("out dir")
-        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
-        .collect();
-    names.sort();
     assert_eq!(
-        names,
+        names(&out),
         [
             "uniaxial-compression.directions.csv",
             "uniaxial-compression.history.csv"
@@ -135,4 +130,203 @@ fn bad_material_exits_2_naming_file_and_field_and_writes_nothing() {
         assert!(!out.join("res").exists(), "output written on bad input");
     }
     let _ = fs::remove_dir_all(&out);
+}
+
+/// `mohr drive FILE --out OUT EXTRA…`.
+fn drive_into(file: &Path, out: &Path, extra: &[&str]) -> std::process::Output {
+    let mut args = vec![
+        "drive",
+        file.to_str().expect("utf-8"),
+        "--out",
+        out.to_str().expect("utf-8"),
+    ];
+    args.extend_from_slice(extra);
+    mohr(&args)
+}
+
+fn names(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = fs::read_dir(dir)
+        .expect("dir")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+/// A path file `name.toml` in `dir` with one segment and E 30000, ν 0.2, φ 30, Y 0.
+fn path_file(dir: &Path, name: &str, segment: &str) -> PathBuf {
+    fs::create_dir_all(dir).expect("scratch dir");
+    let file = dir.join(format!("{name}.toml"));
+    fs::write(
+        &file,
+        format!(
+            "name = \"{name}\"\n[material]\nyoung = 30000.0\npoisson = 0.2\nfriction = 30.0\n[[segment]]\n{segment}\n"
+        ),
+    )
+    .expect("write path");
+    file
+}
+
+const TENSION: &str = "steps = 20\nstrain = { \"12\" = 0.0, \"13\" = 0.0, \"23\" = 0.0 }\nstress = { \"11\" = 1.0, \"22\" = 1.0, \"33\" = 1.0 }";
+
+fn shear(steps: u64) -> String {
+    format!(
+        "steps = {steps}\nstrain = {{ \"11\" = 0.0, \"22\" = 0.0, \"33\" = 0.0, \"12\" = 1e-3, \"13\" = 0.0, \"23\" = 0.0 }}"
+    )
+}
+
+/// Issue 10, findings 1 and 5: a mean tension on a cohesionless material used
+/// to exit 0 with a runaway strain; and a diverging run replaced a good
+/// history of the same name by a header-only file. Now: exit 1, the user's
+/// files untouched, the steps done in STEM.incomplete.*.
+#[test]
+fn a_run_that_fails_keeps_the_earlier_result_and_writes_the_steps_done_apart() {
+    let dir = scratch("tension");
+    let file = path_file(&dir, "tension", TENSION);
+    let out = dir.join("out");
+    fs::create_dir_all(&out).expect("out");
+    fs::write(out.join("tension.history.csv"), "good history\n").expect("write");
+    fs::write(out.join("tension.directions.csv"), "good directions\n").expect("write");
+    let o = drive_into(&file, &out, &[]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("step 1 (segment 1) did not converge") && err.contains("incomplete"),
+        "{err}"
+    );
+    assert_eq!(
+        fs::read_to_string(out.join("tension.history.csv")).expect("kept"),
+        "good history\n"
+    );
+    assert_eq!(
+        fs::read_to_string(out.join("tension.directions.csv")).expect("kept"),
+        "good directions\n"
+    );
+    let partial = fs::read_to_string(out.join("tension.incomplete.history.csv")).expect("partial");
+    assert!(partial.starts_with("step,segment,"), "{partial}");
+    assert_eq!(
+        names(&out),
+        [
+            "tension.directions.csv",
+            "tension.history.csv",
+            "tension.incomplete.directions.csv",
+            "tension.incomplete.history.csv"
+        ]
+    );
+    let _ = fs::remove_dir_all(&dir);
+}
+
+/// Issue 10, findings 5 and 8: outputs that cannot be written are refused
+/// before the computation (a regular file as --out; a directory where one of
+/// the two files goes, which left the history replaced and the directions
+/// not), and a 2-D rule is named as such.
+#[test]
+fn outputs_and_rules_are_checked_before_the_run() {
+    let dir = scratch("checks");
+    let file = path_file(&dir, "shear", &shear(5));
+    let regular = dir.join("regular");
+    fs::write(&regular, "mine\n").expect("write");
+    let o = drive_into(&file, &regular, &[]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("not a directory"), "{err}");
+    assert_eq!(fs::read_to_string(&regular).expect("kept"), "mine\n");
+
+    let out = dir.join("out");
+    fs::create_dir_all(out.join("shear.directions.csv")).expect("dir in the way");
+    fs::write(out.join("shear.history.csv"), "good\n").expect("write");
+    let o = drive_into(&file, &out, &[]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("shear.directions.csv: a directory"), "{err}");
+    assert_eq!(
+        fs::read_to_string(out.join("shear.history.csv")).expect("kept"),
+        "good\n"
+    );
+    assert_eq!(names(&out), ["shear.directions.csv", "shear.history.csv"]);
+
+    let o = drive_into(&file, &dir.join("c"), &["--rule", "circle:3"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("circle:3") && err.contains("2-D") && err.contains("sphere"),
+        "{err}"
+    );
+    assert!(!dir.join("c").exists());
+    let _ = fs::remove_dir_all(&dir);
+}
+
+/// Issue 10, finding 7: `steps = 999999999999` (a typo) used to run until
+/// memory ran out. Refused at once, with the limit and the flag named.
+#[test]
+fn a_path_too_long_is_refused_unless_asked() {
+    let dir = scratch("long");
+    let file = path_file(&dir, "long", &shear(999_999_999_999));
+    let out = dir.join("out");
+    let o = drive_into(&file, &out, &[]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("999999999999 steps") && err.contains("--allow-large"),
+        "{err}"
+    );
+    assert!(!out.exists());
+    let _ = fs::remove_dir_all(&dir);
+}
+
+/// Issue 10, finding 6: SIGTERM while running used to leave a temporary of
+/// the history behind and lose every step done. Now the steps done are kept
+/// in STEM.incomplete.*, no temporary is left, and the exit code is 130.
+#[cfg(unix)]
+#[test]
+fn sigterm_keeps_the_steps_done_and_leaves_no_temporary() {
+    use std::process::{Command, Stdio};
+    use std::time::{Duration, Instant};
+    let dir = scratch("sigterm");
+    let file = path_file(&dir, "shear", &shear(1_000_000));
+    let out = dir.join("out");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_mohr"))
+        .args([
+            "drive",
+            file.to_str().expect("utf-8"),
+            "--out",
+            out.to_str().expect("utf-8"),
+        ])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("mohr starts");
+    // Wait until steps are being written (the temporary has grown).
+    let tmp = out.join(".shear.history.csv.tmp");
+    let start = Instant::now();
+    while fs::metadata(&tmp).map_or(0, |m| m.len()) < 100_000 {
+        assert!(start.elapsed() < Duration::from_secs(60), "no progress");
+        assert!(child.try_wait().expect("wait").is_none(), "ended early");
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    let killed = Command::new("kill")
+        .args(["-TERM", &child.id().to_string()])
+        .status()
+        .expect("kill runs");
+    assert!(killed.success());
+    let o = child.wait_with_output().expect("mohr ends");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(130), "{err}");
+    assert!(err.contains("interrupted after step"), "{err}");
+    assert_eq!(
+        names(&out),
+        [
+            "shear.incomplete.directions.csv",
+            "shear.incomplete.history.csv"
+        ]
+    );
+    let partial = fs::read_to_string(out.join("shear.incomplete.history.csv")).expect("partial");
+    let rows = partial.lines().count() - 1;
+    assert!(rows > 100, "{rows} steps kept");
+    // Every step done is there, complete, in order.
+    for (k, line) in partial.lines().skip(1).enumerate() {
+        assert!(line.starts_with(&format!("{},1,", k + 1)), "{line}");
+        assert_eq!(line.split(',').count(), 19, "{line}");
+    }
+    let _ = fs::remove_dir_all(&dir);
 }
