@@ -1,6 +1,7 @@
 //! The command-line interface: parse, call the library, print. Every
 //! subcommand lives in its own module; errors become one line on stderr and
-//! exit code 2 (bad arguments or input) or 1 (a failure while running).
+//! exit code 2 (bad arguments or input), 1 (a failure while running) or 130
+//! (a run stopped by SIGINT or SIGTERM).
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;

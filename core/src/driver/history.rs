@@ -29,7 +29,9 @@ pub struct Record<const M: usize> {
     /// Sub-steps the step was cut into (1: not cut).
     pub substeps: usize,
     /// Residual norms of the last sub-step's iterations, in units of the
-    /// stress scale (the first is that of the initial guess).
+    /// current state's stress scale (the second scale of
+    /// [`Options::tolerance`](super::Options::tolerance); the first norm is
+    /// that of the initial guess).
     pub residuals: Vec<f64>,
     /// Fraction of directions sliding in the step.
     pub sliding: f64,
