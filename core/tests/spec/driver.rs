@@ -508,3 +508,62 @@ fn csv_rows_make_the_csv() {
     }
     assert_eq!(csv, h.to_csv());
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+    /// For arbitrary one-segment paths (each component stress or strain
+    /// controlled, targets of a few N/mm² or 1e-3), `Ok` means every
+    /// prescribed stress is met in the fixed scale, and anything else is
+    /// the typed error of a step that could not be solved.
+    #[test]
+    fn ok_means_every_prescribed_stress_is_met(
+        control in proptest::array::uniform6(proptest::bool::ANY),
+        stress in proptest::array::uniform6(-20.0f64..5.0),
+        strain in proptest::array::uniform6(-3e-3f64..3e-3),
+        steps in 1usize..8,
+        y in 0.0f64..3.0,
+        nu in proptest::sample::select(vec![0.0, 0.2]),
+    ) {
+        let m = on_rule(Material::new(30000.0, nu, 30.0).with_yield(y), "bazant-oh:21");
+        let names = ["11", "22", "33", "23", "13", "12"];
+        let pick = |stressed: bool| -> Vec<(&str, f64)> {
+            (0..6)
+                .filter(|&a| control[a] == stressed)
+                .map(|a| (names[a], if stressed { stress[a] } else { strain[a] }))
+                .collect()
+        };
+        let path = one_segment(steps, &pick(false), &pick(true));
+        match drive(&m, &path, &Options::default(), None) {
+            Ok(h) => assert_prescribed_stresses_met(&m, &path, &h),
+            Err(DriveError::Diverged { step, .. }) => proptest::prop_assert!(step <= steps),
+            Err(e) => proptest::prop_assert!(false, "{e}"),
+        }
+    }
+}
+
+/// The case the property above shrank to on the old criterion (which
+/// accepted σ11 = -22.4 where 0.14 was prescribed): kept as a fixed case.
+#[test]
+fn the_mixed_path_the_property_found_meets_its_stresses() {
+    let m = on_rule(
+        Material::new(30000.0, 0.2, 30.0).with_yield(2.077917568404918),
+        "bazant-oh:21",
+    );
+    let path = one_segment(
+        1,
+        &[
+            ("22", -0.002799004725218488),
+            ("23", 0.002366051338565977),
+            ("12", 0.0007716564182113853),
+        ],
+        &[
+            ("11", 0.20904106020843122),
+            ("33", -5.504403535408563),
+            ("13", -13.203267545098765),
+        ],
+    );
+    match drive(&m, &path, &Options::default(), None) {
+        Ok(h) => assert_prescribed_stresses_met(&m, &path, &h),
+        Err(e) => assert!(matches!(e, DriveError::Diverged { .. }), "{e}"),
+    }
+}
