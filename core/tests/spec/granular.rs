@@ -204,22 +204,32 @@ fn periodic_cell_volume_and_minimum_image() {
 fn bad_input_is_refused_with_value_and_fix() {
     let err = Contact::new(Vector::<3>::zeros()).expect_err("zero branch");
     assert_eq!(err, GranularError::ZeroBranch { length: 0.0 });
-    assert!(err.to_string().contains("length 0") && err.to_string().contains("minimum-image"));
+    // The message says how to fix it.
+    assert!(err.to_string().contains("minimum-image"), "{err}");
     let err = Contact::new(Vector::<2>::new(f64::NAN, 1.0)).expect_err("NaN");
     assert!(
-        err.to_string().contains("NaN is not a finite number"),
-        "{err}"
+        matches!(err, GranularError::NonFinite { what: "branch vector component", value } if value.is_nan()),
+        "{err:?}"
     );
     let c = Contact::new(Vector::<2>::new(1.0, 0.0)).expect("valid");
     let err = c.with_stiffness(f64::INFINITY, 1.0).expect_err("inf");
-    assert!(err.to_string().contains("k_N = inf"), "{err}");
+    assert_eq!(
+        err,
+        GranularError::NonFinite {
+            what: "k_N",
+            value: f64::INFINITY
+        }
+    );
     assert!(
         c.with_force_on_particle2(Vector::<2>::new(0.0, f64::NEG_INFINITY))
             .is_err()
     );
     for v in [0.0, -1.0, f64::NAN] {
         let err = Assembly::new(vec![c], v).expect_err("bad volume");
-        assert!(err.to_string().contains(&format!("V = {v}")), "{err}");
+        assert!(
+            matches!(err, GranularError::BadVolume { volume } if volume.to_bits() == v.to_bits()),
+            "{err:?}"
+        );
     }
     assert_eq!(
         Assembly::<2>::new(vec![], 1.0),

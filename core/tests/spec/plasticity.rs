@@ -13,7 +13,8 @@ use mohr_core::check::rel_err_slice;
 use mohr_core::granular::continuum::Packing;
 use mohr_core::plasticity::kernel::return_map;
 use mohr_core::plasticity::{
-    Branch, ContactGroup, Dispatch, Flow, Law, Model, Model2, Model3, State,
+    Branch, ContactGroup, Dispatch, Flow, GeometryError, Law, LawError, Model, Model2, Model3,
+    State,
 };
 use mohr_core::tensor::mandel::{self, MandelMatrix, MandelVector};
 use mohr_core::{Material, NormalTangential, Tensor2, Vector};
@@ -289,18 +290,36 @@ fn tension_cut_off_at_the_apex_with_cohesion() {
 fn bad_parameters_are_refused_with_the_value() {
     let c = moduli(0.2);
     let e = Law::new(c.c_n, c.c_t, 95.0, 0.0, Flow::Associated).unwrap_err();
-    assert!(e.to_string().contains("95"));
+    assert_eq!(e, LawError::Friction { degrees: 95.0 });
     let e = Law::new(-1.0, c.c_t, 30.0, 0.0, Flow::Associated).unwrap_err();
-    assert!(e.to_string().contains("k_N = -1"));
+    assert_eq!(
+        e,
+        LawError::Stiffness {
+            name: "k_N",
+            value: -1.0
+        }
+    );
     let e = Law::new(c.c_n, c.c_t, 30.0, -2.0, Flow::Associated).unwrap_err();
-    assert!(e.to_string().contains("-2"));
+    assert_eq!(e, LawError::Yield { value: -2.0 });
     let e = law(Flow::Associated, 1.0, 0.0)
         .with_hardening(-2.0 * c.c_t)
         .unwrap_err();
-    assert!(e.to_string().contains("H ="));
-    let bad = vec![(Vector::<3>::new(1.0, 1.0, 0.0), 1.0)];
-    let e = Model::microplane(bad, law(Flow::Associated, 0.0, 0.0)).unwrap_err();
-    assert!(e.to_string().contains("length"));
+    assert_eq!(
+        e,
+        LawError::Hardening {
+            value: -2.0 * c.c_t,
+            min: -c.c_t
+        }
+    );
+    let n = Vector::<3>::new(1.0, 1.0, 0.0);
+    let e = Model::microplane(vec![(n, 1.0)], law(Flow::Associated, 0.0, 0.0)).unwrap_err();
+    assert_eq!(
+        e,
+        GeometryError::NotUnit {
+            index: 0,
+            length: n.norm()
+        }
+    );
 }
 
 /// The rayon batch gives, point by point, what the serial update gives.

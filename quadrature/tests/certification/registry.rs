@@ -97,12 +97,11 @@ fn bad_names_give_typed_errors_that_say_what_to_do() {
         assert!(valid.contains(family), "{valid}");
     }
     assert!(unknown.to_string().contains(example), "{unknown}");
-    let msg = sphere("lebedev:18")
-        .expect_err("no such degree")
-        .to_string();
+    let err = sphere("lebedev:18").expect_err("no such degree");
     assert!(
-        msg.contains("lebedev:17") && msg.contains("lebedev:131"),
-        "{msg}"
+        matches!(&err, QuadratureError::BadName { name, reason, .. }
+            if name == "lebedev:18" && reason.contains("lebedev:17") && reason.contains("lebedev:131")),
+        "{err:?}"
     );
     for bad in [
         "fibonacci:0",
