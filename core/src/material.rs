@@ -94,43 +94,21 @@ pub enum MaterialError {
         /// The value given.
         nu: f64,
     },
-    /// A microplane modulus that is not positive, $C_T = 0$ at $\nu = 1/4$:
-    /// no tangential stiffness for the return map.
-    #[error(
-        "{name} = {value} must be positive and finite; give a stiffness > 0 (C_T = 0 at ν = 1/4; give ν < 1/4)"
-    )]
-    Stiffness {
-        /// `"k_N"` or `"k_T"` (the moduli $C_N$, $C_T$ as the law's stiffnesses).
-        name: &'static str,
-        /// The modulus of eq. 44.
-        value: f64,
-    },
-    /// The friction angle is outside $(0°, 90°)$.
-    #[error(
-        "friction angle φ = {degrees}° is outside 0° < φ < 90°; give a finite angle in that range (the cone needs tan φ > 0 for its apex)"
-    )]
-    Friction {
-        /// The value given, in degrees.
-        degrees: f64,
-    },
-    /// A negative or non-finite yield stress.
-    #[error(
-        "yield stress Y = {value} must be finite and ≥ 0; give Y ≥ 0 (Y = 0 for Coulomb friction)"
-    )]
-    Yield {
-        /// The value given.
-        value: f64,
-    },
-    /// Softening at or beyond $-C_T$, or a non-finite hardening modulus.
-    #[error(
-        "hardening modulus H = {value} must be finite and > -k_T = {min}; softening at or beyond -k_T makes the return map ill-posed"
-    )]
-    Hardening {
-        /// The value given.
-        value: f64,
-        /// The bound $-C_T$.
-        min: f64,
-    },
+    /// A parameter of the [`Law`] out of its range (eqs. 60–63): a modulus of
+    /// eq. 44 that is not positive as the law's stiffness ($C_T = 0$ at
+    /// $\nu = 1/4$, no tangential stiffness for the return map), the friction
+    /// angle, the yield stress or the hardening modulus. The message is the
+    /// law's, with the way out for $C_T = 0$ added to a stiffness error.
+    #[error("{0}{hint}", hint = stiffness_hint(.0))]
+    Law(LawError),
+}
+
+/// What to give instead of $\nu = 1/4$ when the law refuses a modulus as its stiffness.
+fn stiffness_hint(e: &LawError) -> &'static str {
+    match e {
+        LawError::Stiffness { .. } => " (C_T = 0 at ν = 1/4; give ν < 1/4)",
+        LawError::Friction { .. } | LawError::Yield { .. } | LawError::Hardening { .. } => "",
+    }
 }
 
 impl MaterialError {
@@ -139,24 +117,21 @@ impl MaterialError {
     pub fn field(&self) -> &'static str {
         match self {
             Self::Young { .. } => "young",
-            Self::Poisson { .. } | Self::PoissonOutsideSplit { .. } | Self::Stiffness { .. } => {
-                "poisson"
-            }
-            Self::Friction { .. } => "friction",
-            Self::Yield { .. } => "yield",
-            Self::Hardening { .. } => "hardening",
+            Self::Poisson { .. }
+            | Self::PoissonOutsideSplit { .. }
+            | Self::Law(LawError::Stiffness { .. }) => "poisson",
+            Self::Law(LawError::Friction { .. }) => "friction",
+            Self::Law(LawError::Yield { .. }) => "yield",
+            Self::Law(LawError::Hardening { .. }) => "hardening",
         }
     }
 }
 
+/// Not a `#[from]`: the law's error is not also a [`source`](std::error::Error::source),
+/// since the message already is the law's.
 impl From<LawError> for MaterialError {
     fn from(e: LawError) -> Self {
-        match e {
-            LawError::Stiffness { name, value } => Self::Stiffness { name, value },
-            LawError::Friction { degrees } => Self::Friction { degrees },
-            LawError::Yield { value } => Self::Yield { value },
-            LawError::Hardening { value, min } => Self::Hardening { value, min },
-        }
+        Self::Law(e)
     }
 }
 
@@ -320,10 +295,10 @@ mod tests {
                     poisson: 0.25,
                     ..ok
                 },
-                MaterialError::Stiffness {
+                MaterialError::Law(LawError::Stiffness {
                     name: "k_T",
                     value: 0.0,
-                },
+                }),
                 "poisson",
             ),
             (
@@ -331,12 +306,12 @@ mod tests {
                     friction: 95.0,
                     ..ok
                 },
-                MaterialError::Friction { degrees: 95.0 },
+                MaterialError::Law(LawError::Friction { degrees: 95.0 }),
                 "friction",
             ),
             (
                 ok.with_yield(-2.0),
-                MaterialError::Yield { value: -2.0 },
+                MaterialError::Law(LawError::Yield { value: -2.0 }),
                 "yield",
             ),
         ];
@@ -350,15 +325,32 @@ mod tests {
         let e = ok.with_hardening(-2.0 * c_t).law().unwrap_err();
         assert_eq!(
             e,
-            MaterialError::Hardening {
+            MaterialError::Law(LawError::Hardening {
                 value: -2.0 * c_t,
                 min: -c_t
-            }
+            })
         );
         assert_eq!(e.field(), "hardening");
         // ν > 1/4 points to the V–D–T split.
         let e = Material { poisson: 0.3, ..ok }.law().unwrap_err();
         assert!(e.to_string().contains("V–D–T"), "{e}");
+        // The law's own messages, with the way out of ν = 1/4 added to a stiffness.
+        let law = LawError::Friction { degrees: 95.0 };
+        assert_eq!(
+            MaterialError::from(law.clone()).to_string(),
+            law.to_string()
+        );
+        let e = Material {
+            poisson: 0.25,
+            ..ok
+        }
+        .law()
+        .unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "k_T = 0 must be positive and finite; give a stiffness > 0 (C_T = 0 at ν = 1/4; give ν < 1/4)"
+        );
+        assert!(std::error::Error::source(&e).is_none());
     }
 
     #[test]
