@@ -13,9 +13,12 @@ use mohr_core::tensor::fabric::projection_means;
 use mohr_core::tensor::mandel::from_tensor4;
 use mohr_core::{Dim, Isotropic, MandelDim, MandelMatrix, NormalTangential, Tensor4, Vector};
 use mohr_quadrature::certificate::{Certificate, EXACT, INEXACT};
-use mohr_quadrature::{Rule, RuleInfo, circle_rules, circle_table, sphere, sphere_table};
+use mohr_quadrature::{
+    QuadratureError, Rule, RuleInfo, circle_rules, circle_table, sphere, sphere_table,
+};
 use mohr_verify::decimal::round_significant;
 use mohr_verify::{mean_nn, mean_tt, sphere_moment};
+use std::borrow::Cow;
 use std::fmt::Write as _;
 
 /// The columns of the registry table.
@@ -135,26 +138,33 @@ fn convergence() -> Result<(Vec<Series>, Vec<Series>), ReportError> {
             "D⟨C_N N⊗N + C_T TᵀT⟩ is {distance:e} from the isotropic tensor of E = 1, ν = 0.2"
         )));
     }
-    let sphere_names = |family: &str| -> Vec<String> {
+    type Rules = Vec<Result<Cow<'static, Rule<3>>, QuadratureError>>;
+    let sphere_family = |family: &str| -> Rules {
         sphere_table()
             .into_iter()
             .filter(|r| r.family == family && !r.name.ends_with(":as_published"))
-            .map(|r| r.name)
+            .map(|r| sphere(&r.name))
             .collect()
     };
-    let generated = |form: &dyn Fn(usize) -> String| SIZES.iter().map(|&n| form(n)).collect();
-    let families: Vec<(String, Vec<String>)> = vec![
-        ("lebedev".into(), sphere_names("lebedev")),
-        ("bazant-oh".into(), sphere_names("bazant-oh")),
-        ("icosahedral".into(), sphere_names("icosahedral")),
+    let generated =
+        |rule: &dyn Fn(usize) -> Result<Cow<'static, Rule<3>>, QuadratureError>| -> Rules {
+            SIZES.iter().map(|&n| rule(n)).collect()
+        };
+    let families: Vec<(String, Rules)> = vec![
+        ("lebedev".into(), sphere_family("lebedev")),
+        ("bazant-oh".into(), sphere_family("bazant-oh")),
+        ("icosahedral".into(), sphere_family("icosahedral")),
         (
             "icosahedral:61:as_published".into(),
-            vec!["icosahedral:61:as_published".into()],
+            vec![sphere("icosahedral:61:as_published")],
         ),
-        ("fibonacci".into(), generated(&|n| format!("fibonacci:{n}"))),
+        (
+            "fibonacci".into(),
+            generated(&|n| sphere(&format!("fibonacci:{n}"))),
+        ),
         (
             format!("montecarlo, seed {SEED}"),
-            generated(&|n| format!("montecarlo:{n}:seed={SEED}")),
+            generated(&|n| Rule::<3>::monte_carlo(n, SEED).map(Cow::Owned)),
         ),
     ];
     let (mut nn_series, mut c_series) = (Vec::new(), Vec::new());
@@ -169,11 +179,10 @@ fn convergence() -> Result<(Vec<Series>, Vec<Series>), ReportError> {
             points: rows.iter().map(|&(x, _, c)| (x, floor(c))).collect(),
         });
     };
-    for (label, names) in families {
+    for (label, rules) in families {
         let mut rows = Vec::new();
-        for name in &names {
-            let rule = sphere(name).map_err(fail)?;
-            rows.push(errors::<3, 6>(&rule, &r3));
+        for rule in rules {
+            rows.push(errors::<3, 6>(&*rule.map_err(fail)?, &r3));
         }
         rows.sort_by(|a, b| a.0.total_cmp(&b.0));
         push(format!("{label} (S²)"), rows);
