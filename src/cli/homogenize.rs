@@ -8,7 +8,7 @@ use super::moduli::num;
 use mohr_core::dem::{self, BranchSource, CellVectors, DemAssembly, DemData, ForceColumns, Volume};
 use mohr_core::elasticity::moduli::VolumetricDeviatoricTangential;
 use mohr_core::granular::Assembly;
-use mohr_core::tensor::mandel::{Dim, MandelDim, MandelMatrix};
+use mohr_core::tensor::mandel::{self, Dim, MandelDim, MandelMatrix};
 use mohr_core::{IsotropicFit, NormalTangential, Tensor2};
 use serde_json::{Value, json};
 use std::path::PathBuf;
@@ -105,10 +105,7 @@ where
     Dim<D>: MandelDim<M>,
 {
     let h = a.homogenize::<M>();
-    let order: Vec<String> = <Dim<D> as MandelDim<M>>::PAIRS
-        .iter()
-        .map(|(i, j)| format!("{}{}", i + 1, j + 1))
-        .collect();
+    let order = mandel::component_names::<D, M>().to_vec();
     let mut out = json!({
         "file": data.file,
         "dim": D,

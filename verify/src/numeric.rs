@@ -8,6 +8,7 @@
 use crate::ExactError;
 use crate::fabric::{fabric_tensor, mean_nn, mean_tt};
 use crate::tensor::ExactTensor;
+use mohr_core::tensor::tensor2::kronecker;
 
 /// How far a (direction, weight) rule is from the exact fabric integrals.
 /// Deviations are the largest absolute entry-wise difference; a NaN anywhere
@@ -106,20 +107,16 @@ fn as_f64(exact: Result<ExactTensor, ExactError>, len: usize) -> Vec<f64> {
     exact.map_or_else(|_| vec![f64::NAN; len], |t| t.to_f64())
 }
 
-fn delta(i: usize, j: usize) -> f64 {
-    if i == j { 1.0 } else { 0.0 }
-}
-
 /// $T_{ikl} = (\mathbf n\cdot\mathcal I)_{ikl} - n_i n_k n_l = \sum_j n_j\mathcal I_{jikl} - n_in_kn_l
 ///          = \tfrac12(n_k\delta_{il} + n_l\delta_{ik}) - n_i n_k n_l$ (eq. 5).
 fn t<const D: usize>(n: &[f64; D], i: usize, k: usize, l: usize) -> f64 {
-    0.5 * (n[k] * delta(i, l) + n[l] * delta(i, k)) - n[i] * n[k] * n[l]
+    0.5 * (n[k] * kronecker(i, l) + n[l] * kronecker(i, k)) - n[i] * n[k] * n[l]
 }
 
 /// $T^T_{ijk} = (\mathcal I\cdot\mathbf n)_{ijk} - n_i n_j n_k = \sum_l\mathcal I_{ijkl}n_l - n_in_jn_k
 ///            = \tfrac12(\delta_{ik}n_j + \delta_{jk}n_i) - n_i n_j n_k$ (note to eq. 7).
 fn t_transpose<const D: usize>(n: &[f64; D], i: usize, j: usize, k: usize) -> f64 {
-    0.5 * (delta(i, k) * n[j] + delta(j, k) * n[i]) - n[i] * n[j] * n[k]
+    0.5 * (kronecker(i, k) * n[j] + kronecker(j, k) * n[i]) - n[i] * n[j] * n[k]
 }
 
 /// $(\mathbf N\otimes\mathbf N)_{ijkl} = n_i n_j n_k n_l$.

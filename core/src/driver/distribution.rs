@@ -208,7 +208,7 @@ where
 mod tests {
     use super::*;
     use crate::driver::Record;
-    use crate::tensor::mandel::MandelVector;
+    use crate::tensor::mandel::{self, MandelVector};
 
     fn distribution_2d() -> Distribution<2> {
         let s = std::f64::consts::FRAC_1_SQRT_2;
@@ -283,7 +283,7 @@ mod tests {
         let mut strain = MandelVector::<3>::zeros();
         strain[0] = 1.0;
         strain[1] = -1.0;
-        strain[2] = std::f64::consts::SQRT_2 * 0.5;
+        strain[2] = mandel::to_mandel::<2, 3>(2, 0.5);
         let history = History::<2, 3> {
             name: "one step".into(),
             records: vec![Record {

@@ -198,6 +198,8 @@ where
         MandelVector::<M>::from_fn(|k, _| {
             let s = acc[k].iter().sum::<f64>() + half[k].iter().sum::<f64>() + tail[k][0];
             let (i, j) = pairs[k];
+            // sym_dyad's 1/√2, applied once to the sum rather than per direction
+            // (as mandel::sym_dyad would): fewer roundings, and these bits are the update's.
             if i == j { s } else { FRAC_1_SQRT_2 * s }
         })
     }
