@@ -16,7 +16,7 @@
 //! they agree to a few ulp of that scale; 1e-14 relative leaves a factor ~45.
 
 use mohr_core::driver::{Options, drive, standard};
-use mohr_core::plasticity::{Flow, Law, Model};
+use mohr_core::plasticity::{Flow, Law, Model3};
 use mohr_core::tensor::mandel::{self, MandelVector};
 use mohr_core::tensor::tensor2::{dyad, sym};
 use mohr_core::{Material, Tensor2, Vector};
@@ -79,7 +79,7 @@ fn one_plane_matches_the_paper_formulas_on_every_branch() {
                 },
             );
             // one direction with weight 1/D, so that b = D·w = 1 (eq. 67)
-            let model = Model::<3, 6>::microplane([(n, 1.0 / 3.0)], law).expect("one plane");
+            let model = Model3::microplane([(n, 1.0 / 3.0)], law).expect("one plane");
             let mut branches = [0usize; 3];
             for _ in 0..4000 {
                 let en = rnd() * 1e-3;
@@ -140,7 +140,7 @@ fn plane_strain_compression_stress_matches_the_independent_reference() {
             .collect();
         for nu in [0.0, 0.1, 0.2] {
             let law = law(nu, 0.0, Flow::NonAssociated);
-            let model = Model::<3, 6>::microplane(pts.clone(), law).expect("model");
+            let model = Model3::microplane(pts.clone(), law).expect("model");
             let path = standard::plane_strain_uniaxial_compression(-2e-3, 20, 0);
             let h = drive(&model, &path, &Options::default(), None).expect("converges");
             let last = h.records.last().expect("steps");

@@ -4,7 +4,7 @@
 //! directions.
 
 use super::EvidenceError;
-use mohr_core::plasticity::{Branch, ContactGroup, Flow, Law, Model, State};
+use mohr_core::plasticity::{Branch, ContactGroup, Flow, Law, Model, Model2, Model3, State};
 use mohr_core::{Dim, MandelDim, MandelVector, Material, NormalTangential, Vector};
 
 /// Young's modulus of the cases, N/mm² (§4.3).
@@ -57,7 +57,7 @@ pub fn points3(name: &str) -> Result<Vec<(Vector<3>, f64)>, EvidenceError> {
 ///
 /// # Errors
 /// As [`law`] and [`points3`].
-pub fn microplane(flow: Flow, y: f64, h: f64) -> Result<Model<3, 6>, EvidenceError> {
+pub fn microplane(flow: Flow, y: f64, h: f64) -> Result<Model3, EvidenceError> {
     Ok(Model::microplane(points3(RULE)?, law(flow, y, h)?)?)
 }
 
@@ -66,7 +66,7 @@ pub fn microplane(flow: Flow, y: f64, h: f64) -> Result<Model<3, 6>, EvidenceErr
 ///
 /// # Errors
 /// As [`law`].
-pub fn assembly2(flow: Flow, n: usize) -> Result<Model<2, 3>, EvidenceError> {
+pub fn assembly2(flow: Flow, n: usize) -> Result<Model2, EvidenceError> {
     let contacts: Vec<ContactGroup<2>> = (0..n)
         .map(|i| {
             let a = std::f64::consts::PI * (i as f64 + 0.3) / n as f64;
@@ -85,7 +85,7 @@ pub fn assembly2(flow: Flow, n: usize) -> Result<Model<2, 3>, EvidenceError> {
 ///
 /// # Errors
 /// As [`law`] and [`points3`].
-pub fn driver_model(flow: Flow, y: f64) -> Result<Model<3, 6>, EvidenceError> {
+pub fn driver_model(flow: Flow, y: f64) -> Result<Model3, EvidenceError> {
     Ok(Model::microplane(
         points3(DRIVER_RULE)?,
         law(flow, y, 0.0)?,

@@ -8,7 +8,7 @@
 //! arithmetic (symmetry, Table 2, Kuhn–Tucker) to $10^{-12}$ relative.
 
 use mohr_core::granular::continuum::Packing;
-use mohr_core::plasticity::{Flow, Law, Model};
+use mohr_core::plasticity::{Flow, Law, Model3};
 use mohr_verify::evidence::cases::{
     TABLE2_RULE, assembly2, branches, microplane, mixed_path, moduli, path, run,
 };
@@ -258,14 +258,13 @@ fn table_2_check_catches_a_missing_mapping_factor() {
     let c = moduli(0.15).unwrap();
     let flow = Flow::NonAssociated;
     let micro =
-        Model::<3, 6>::microplane_on_rule(dirs, Law::coulomb(c.c_n, c.c_t, 30.0, flow).unwrap())
-            .unwrap();
+        Model3::microplane_on_rule(dirs, Law::coulomb(c.c_n, c.c_t, 30.0, flow).unwrap()).unwrap();
     let packing = Packing {
         contacts: 5000.0,
         radius: 0.37,
         volume: 12.5,
     };
-    let wrong = Model::<3, 6>::assembly_on_rule(
+    let wrong = Model3::assembly_on_rule(
         dirs,
         &packing,
         Law::coulomb(c.c_n, c.c_t, 30.0, flow).unwrap(),
