@@ -11,7 +11,7 @@ pub const PHI_BASIS: &str = "Φ = 0 on the cone in exact arithmetic; the return 
 /// Basis of the sign of the multiplier.
 pub const DGAMMA_BASIS: &str = "a plastic multiplier: zero where a direction stays elastic, the closed-form Φᵗʳ/h > 0 where it slides";
 
-/// The Kuhn–Tucker residuals of one step or of a path (the largest over its steps).
+/// The Kuhn–Tucker residuals (eqs. 53, 64) of one step or of a path (the largest over its steps).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct KuhnTuckerResiduals {
     /// $\max_c\Phi_c / (k_N\lVert\boldsymbol\varepsilon\rVert)$ (must be $\le 10^{-12}$).
@@ -42,7 +42,8 @@ impl KuhnTuckerResiduals {
     }
 }
 
-/// The residuals of the step that produced `state` at strain `eps`
+/// The Kuhn–Tucker residuals (eqs. 53, 64: $\Phi \le 0$, $\Delta\gamma \ge 0$,
+/// $\Phi\,\Delta\gamma = 0$) of the step that produced `state` at strain `eps`
 /// ([`Model::kuhn_tucker`]); pass another state (e.g. the one before the
 /// step) to see that the check fails.
 pub fn kuhn_tucker_step<const D: usize, const M: usize>(
@@ -74,8 +75,8 @@ where
     }
 }
 
-/// The worst residuals after every step of `path` run from the virgin state.
-/// `None` for an empty path.
+/// The worst Kuhn–Tucker residuals (eqs. 53, 64) after every step of `path`
+/// run from the virgin state. `None` for an empty path.
 pub fn kuhn_tucker_path<const D: usize, const M: usize>(
     model: &Model<D, M>,
     path: &[MandelVector<M>],
