@@ -220,9 +220,12 @@ fn bad_input_is_refused_with_value_and_fix() {
             value: f64::INFINITY
         }
     );
-    assert!(
-        c.with_force_on_particle2(Vector::<2>::new(0.0, f64::NEG_INFINITY))
-            .is_err()
+    assert_eq!(
+        c.with_force_on_particle2(Vector::<2>::new(0.0, f64::NEG_INFINITY)),
+        Err(GranularError::NonFinite {
+            what: "force component",
+            value: f64::NEG_INFINITY
+        })
     );
     for v in [0.0, -1.0, f64::NAN] {
         let err = Assembly::new(vec![c], v).expect_err("bad volume");
@@ -235,7 +238,20 @@ fn bad_input_is_refused_with_value_and_fix() {
         Assembly::<2>::new(vec![], 1.0),
         Err(GranularError::NoContacts)
     );
-    assert!(Packing::new(0, 1.0, 1.0).is_err() && Packing::new(5, -1.0, 1.0).is_err());
+    assert_eq!(
+        Packing::new(0, 1.0, 1.0),
+        Err(GranularError::BadCount {
+            what: "number of contacts N",
+            value: 0
+        })
+    );
+    assert_eq!(
+        Packing::new(5, -1.0, 1.0),
+        Err(GranularError::BadRadius {
+            what: "radius r",
+            value: -1.0
+        })
+    );
 }
 
 fn rule_assembly<const D: usize>(

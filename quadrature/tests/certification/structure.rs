@@ -2,7 +2,7 @@
 //! antipodality as claimed.
 
 use mohr_quadrature::octahedral::symmetries;
-use mohr_quadrature::{Rule, circle_rules, sphere_rules};
+use mohr_quadrature::{QuadratureError, Rule, circle_rules, sphere_rules};
 
 use crate::common::{mass_tolerance, sum};
 
@@ -195,5 +195,12 @@ fn direction_sets_are_half_the_rule_with_doubled_weights() {
         assert!(!half.is_antipodal(), "{}", half.meta().name);
     }
     let odd = mohr_quadrature::circle("circle:7").expect("valid name");
-    assert!(odd.directions().is_err());
+    assert!(
+        matches!(
+            odd.directions(),
+            Err(QuadratureError::NotAntipodal { ref name, points: 7 }) if name == "circle:7"
+        ),
+        "{:?}",
+        odd.directions().map(|d| d.len())
+    );
 }
