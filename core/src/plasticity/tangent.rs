@@ -102,8 +102,7 @@ fn tangent_basis<const D: usize>(n: &Vector<D>, t: &Vector<D>) -> (Vector<D>, Op
     } else {
         // Cross with the axis least aligned with n.
         let k = n3.iamin();
-        n3.cross(&Vector3::from_fn(|i, _| if i == k { 1.0 } else { 0.0 }))
-            .normalize()
+        n3.cross(&Vector3::from_fn(|i, _| d(i, k))).normalize()
     };
     let t2 = n3.cross(&t1);
     let back = |v: Vector3<f64>| {
