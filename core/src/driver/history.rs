@@ -197,7 +197,7 @@ mod tests {
         let mut strain = MandelVector::<3>::zeros();
         strain[0] = 1.0;
         strain[1] = -1.0;
-        strain[2] = std::f64::consts::SQRT_2 * 0.5;
+        strain[2] = crate::tensor::mandel::to_mandel::<2, 3>(2, 0.5);
         let history = History::<2, 3> {
             name: "one step".into(),
             records: vec![Record {
