@@ -245,6 +245,60 @@ impl Example43 {
 mod tests {
     use super::*;
 
+    /// `x` to three significant digits: far coarser than rounding, fine enough
+    /// that a change of the kernel that moves a mean or a peak shows.
+    fn sig3(x: f64) -> String {
+        format!("{x:.2e}")
+    }
+
+    /// `f(x)`, checked to be the same string at `x` moved by `eps` either way:
+    /// no value sits at a rounding boundary, so rounding-level changes cannot move the table.
+    fn stable(x: f64, eps: f64, f: &dyn Fn(f64) -> String) -> String {
+        let s = f(x);
+        assert_eq!(
+            (f(x - eps), f(x + eps)),
+            (s.clone(), s.clone()),
+            "{x} is at a rounding boundary"
+        );
+        s
+    }
+
+    /// The verdict table of §4.3, rounded: peak angles to whole degrees (the
+    /// rule's in-plane directions are ≈9° apart, so a rounding-level change
+    /// cannot move them, a different peak direction does), means and peaks to
+    /// three significant digits, and both verdicts.
+    fn verdict_table(ex: &Example43) -> String {
+        let mut out = String::from(
+            "| problem | measure | peak angle (°) per ν | mean per ν | peak per ν | location | growth |\n\
+             |---|---|---|---|---|---|---|\n",
+        );
+        for problem in Problem::ALL {
+            for measure in Measure::ALL {
+                let v = ex.verdict(problem, measure);
+                let join = |xs: [f64; 3], f: &dyn Fn(f64) -> String| {
+                    xs.map(|x| stable(x, 1e-9 * x.abs().max(1.0), f)).join(", ")
+                };
+                out.push_str(&format!(
+                    "| {} | {} | {} | {} | {} | {} | {} |\n",
+                    problem.name(),
+                    measure.label(),
+                    join(v.peak_angles, &|a| format!("{:.0}", a.abs())),
+                    join(v.means, &sig3),
+                    join(v.peaks, &sig3),
+                    v.location_holds,
+                    v.growth_holds,
+                ));
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn verdicts_snapshot() {
+        let ex = Example43::run().expect("the example runs");
+        insta::assert_snapshot!("example43_verdicts", verdict_table(&ex));
+    }
+
     #[test]
     fn bad_inputs_are_typed_errors() {
         // ν = 0.3 is outside the N–T range −1 ≤ ν ≤ 1/4 (eq. 42).
