@@ -16,6 +16,7 @@
 //! | eqs. 24 vs 43: $k = \frac D4\frac{V}{Nr^2}C$ ($\frac34$ for $D = 3$, $\frac12$ for $D = 2$) | [`table1::mapping_factor`], [`table1::granular_mapped`] |
 //! | eqs. 23, 42: $E$, $\nu$; eqs. 24–25, 43–44: inverses | [`table1::model_engineering`], [`table1::inverse`], [`table1::inverse_per_e`] |
 //! | Table 1 as Markdown | [`markdown::table1_markdown`], [`Table1::derive`] |
+//! | eqs. 48–58 vs 59–68, Table 2: each row's factor under $k = \frac D4\frac{V}{Nr^2}C$, exact and at states | [`Table2::derive`], [`table2::StateCheck`], [`markdown::table2_markdown`] |
 //! | §4.3, Figs. 9–11: the elasto-plastic example and the paper's statements on it | [`example43`] |
 //! | Fig. 4: $C_N/E$, $C_T/E$ over $\nu$ | [`fig4::fig4_rows`], [`fig4::fig4_csv`] |
 //! | V–D–T split (Bažant–Gambarova; Carol–Jirásek–Bažant 2001) | [`vdt::vdt_relations`], [`vdt::vdt_from_lame`] |
@@ -62,6 +63,7 @@ mod poly;
 pub mod ratio;
 pub mod symbolic;
 pub mod table1;
+pub mod table2;
 pub mod tensor;
 #[cfg(test)]
 mod test_util;
@@ -76,8 +78,9 @@ pub use evidence::{Bound, EvidenceError, Measurement};
 pub use example43::{Example43, Example43Error};
 pub use fabric::{fabric_tensor, mean_nn, mean_tt};
 pub use fig4::{Fig4Row, fig4_csv, fig4_rows};
-pub use markdown::{Table1, table1_markdown};
+pub use markdown::{Table1, table1_markdown, table2_markdown};
 pub use moments::sphere_moment;
 pub use numeric::{FabricCheck, MAX_CHECK_DIM, check_fabric, tangential_strain};
+pub use table2::Table2;
 pub use tensor::{ExactTensor, FullTensor};
 pub use vdt::{VdtModuli, VdtRelations, vdt_from_lame, vdt_relations, vdt_to_lame};

@@ -1,7 +1,9 @@
 //! Table 1 of the paper rendered as Markdown with KaTeX, every coefficient produced
 //! by the derivation of [`crate::table1`](mod@crate::table1) (only the structure of the formulas is text).
 
+use mohr_core::plasticity::Flow;
 use num_rational::BigRational;
+use num_traits::One;
 
 use crate::ExactError;
 use crate::engineering::PerE;
@@ -11,6 +13,7 @@ use crate::table1::{
     Model, ModelForms, granular_mapped, granular_weight, inverse, inverse_per_e, mapping_factor,
     microplane_weight, model_engineering, model_forms, nu_range,
 };
+use crate::table2::{Factor, Identity, ROUNDING_TOLERANCE, Row, StateCheck, Table2};
 
 /// Everything Table 1 states, derived exactly in dimension $D$ (see [`crate::table1`](mod@crate::table1)).
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -89,17 +92,23 @@ fn m(x: &str) -> String {
     format!("${x}$")
 }
 
+/// The microplane integral in dimension `d` as KaTeX (opening, closing):
+/// $\tfrac{3}{4\pi}\int_\Omega\cdot\,d\Omega$, $\tfrac1\pi\int_0^{2\pi}\cdot\,d\theta$, else $\langle\cdot\rangle$.
+fn integral(d: usize) -> (&'static str, &'static str) {
+    match d {
+        3 => (r"\tfrac{3}{4\pi}\int_\Omega", r"\,d\Omega"),
+        2 => (r"\tfrac{1}{\pi}\int_0^{2\pi}", r"\,d\theta"),
+        _ => (r"\langle", r"\rangle"),
+    }
+}
+
 impl Table1 {
     /// The Markdown table, see [`table1_markdown`].
     pub fn to_markdown(&self) -> String {
         let d = self.dim;
         let (gw, gm) = granular_weight();
         let (mw, _) = microplane_weight(d);
-        let (integral, element) = match d {
-            3 => (r"\tfrac{3}{4\pi}\int_\Omega", r"\,d\Omega"),
-            2 => (r"\tfrac{1}{\pi}\int_0^{2\pi}", r"\,d\theta"),
-            _ => (r"\langle", r"\rangle"),
-        };
+        let (integral, element) = integral(d);
         let g = &self.granular;
         let c = &self.microplane;
         let tensor = |f: &ModelForms| {
@@ -221,6 +230,190 @@ impl Table1 {
     }
 }
 
+/// KaTeX of a [`Factor`] $c\,m$: `1`, `\tfrac{3}{2}\,\frac{V}{N r}`, `2\,r`.
+fn latex_factor((c, fm): &Factor) -> String {
+    match (c.is_one(), fm.is_one()) {
+        (_, true) => latex_rational(c),
+        (true, false) => fm.latex(),
+        (false, false) => format!(r"{}\,{}", latex_rational(c), fm.latex()),
+    }
+}
+
+/// Table 2 for spheres ($D = 3$) as Markdown with KaTeX: the rows kinematics,
+/// elastic–plastic split, contact/plane law, yield function, normals, flow rule,
+/// multiplier, homogenized stress and tangent operator (eqs. 48–58, 59–68; the
+/// tangent in the corrected factor order of docs/corrections.md), each with the
+/// factor, derived by [`Table2::derive`], that maps the microplane row onto the
+/// granular one under $k = \frac34\frac{V}{Nr^2}C$, and how the identity holds at
+/// states ([`StateCheck`]). The report generator calls this.
+pub fn table2_markdown() -> String {
+    table2_markdown_dim(3)
+}
+
+/// [`table2_markdown`] in dimension `dim`; for a dimension that cannot be derived,
+/// a one-line Markdown note naming the error instead of a table.
+pub fn table2_markdown_dim(dim: usize) -> String {
+    let checks = || -> Result<_, ExactError> {
+        let mut exact = Vec::new();
+        let mut rounding = Vec::new();
+        for flow in [Flow::Associated, Flow::NonAssociated] {
+            exact.push(StateCheck::exact(dim, flow)?);
+            rounding.push(StateCheck::rounding(dim, flow)?);
+        }
+        Ok((Table2::derive(dim)?, exact, rounding))
+    };
+    match checks() {
+        Ok((t, exact, rounding)) => t.to_markdown(&exact, &rounding),
+        Err(e) => format!("Table 2 could not be derived for D = {dim}: {e}\n"),
+    }
+}
+
+impl Table2 {
+    /// The Markdown table, see [`table2_markdown`]; `exact` and `rounding` are the
+    /// [`StateCheck`]s (both flow rules) whose verdicts it states.
+    pub fn to_markdown(&self, exact: &[StateCheck], rounding: &[StateCheck]) -> String {
+        let d = self.dim;
+        let (integral, element) = integral(d);
+        let yes = |b: bool| if b { "yes" } else { "NO" };
+        let exact_row = |row: Row| {
+            exact
+                .iter()
+                .all(|c| c.rows.iter().all(|(r, x)| *r != row || *x == 0.0))
+        };
+        let rounding_row = |row: Row| {
+            rounding.iter().all(|c| {
+                c.rows
+                    .iter()
+                    .all(|(r, x)| *r != row || *x <= ROUNDING_TOLERANCE)
+            })
+        };
+        let text = |g: &str, c: &str| (m(g), m(c));
+        let cells: [(Row, (String, String)); 9] = [
+            (
+                Row::Kinematics,
+                text(
+                    r"\Delta\mathbf l = \Delta l_N\mathbf n + \Delta\mathbf l_T,\ \Delta l_N = \lVert\mathbf l\rVert\,\mathbf N:\boldsymbol\varepsilon,\ \Delta\mathbf l_T = \lVert\mathbf l\rVert\,\mathbf T:\boldsymbol\varepsilon",
+                    r"\mathbf t_\varepsilon = \varepsilon_N\mathbf n + \boldsymbol\varepsilon_T,\ \varepsilon_N = \mathbf N:\boldsymbol\varepsilon,\ \boldsymbol\varepsilon_T = \mathbf T:\boldsymbol\varepsilon",
+                ),
+            ),
+            (
+                Row::Split,
+                text(
+                    r"\Delta l_N = \Delta l_N^{el} + \Delta l_N^{pl},\ \Delta\mathbf l_T = \Delta\mathbf l_T^{el} + \Delta\mathbf l_T^{pl}",
+                    r"\varepsilon_N = \varepsilon_N^{el} + \varepsilon_N^{pl},\ \boldsymbol\varepsilon_T = \boldsymbol\varepsilon_T^{el} + \boldsymbol\varepsilon_T^{pl}",
+                ),
+            ),
+            (
+                Row::Law,
+                text(
+                    r"\mathbf f = f_N\mathbf n + \mathbf f_T,\ f_N = k_N\,\Delta l_N^{el},\ \mathbf f_T = k_T\,\Delta\mathbf l_T^{el}",
+                    r"\mathbf t_\sigma = \sigma_N\mathbf n + \boldsymbol\sigma_T,\ \sigma_N = C_N\,\varepsilon_N^{el},\ \boldsymbol\sigma_T = C_T\,\boldsymbol\varepsilon_T^{el}",
+                ),
+            ),
+            (
+                Row::Yield,
+                text(
+                    r"\Phi = \lVert\mathbf f_T\rVert - \tan\varphi\,f_N \le 0",
+                    r"\Phi = \lVert\boldsymbol\sigma_T\rVert - \tan\varphi\,\sigma_N - Y \le 0",
+                ),
+            ),
+            (
+                Row::Normals,
+                text(
+                    r"\nu_N = \partial\Phi/\partial f_N,\ \boldsymbol\nu_T = \partial\Phi/\partial\mathbf f_T",
+                    r"\nu_N = \partial\Phi/\partial\sigma_N,\ \boldsymbol\nu_T = \partial\Phi/\partial\boldsymbol\sigma_T",
+                ),
+            ),
+            (
+                Row::Flow,
+                text(
+                    r"\Delta\dot l_N^{pl} = \dot\gamma\,\mu_N,\ \Delta\dot{\mathbf l}_T^{pl} = \dot\gamma\,\boldsymbol\mu_T",
+                    r"\dot\varepsilon_N^{pl} = \dot\gamma\,\mu_N,\ \dot{\boldsymbol\varepsilon}_T^{pl} = \dot\gamma\,\boldsymbol\mu_T",
+                ),
+            ),
+            (
+                Row::Multiplier,
+                text(
+                    r"\dot\gamma = \frac{\lVert\mathbf l\rVert}{h}[\nu_N k_N\mathbf N + \boldsymbol\nu_T\cdot k_T\mathbf T]:\dot{\boldsymbol\varepsilon},\ h = \nu_N k_N\mu_N + \boldsymbol\nu_T\cdot k_T\boldsymbol\mu_T",
+                    r"\dot\gamma = \frac1h[\nu_N C_N\mathbf N + \boldsymbol\nu_T\cdot C_T\mathbf T]:\dot{\boldsymbol\varepsilon},\ h = \nu_N C_N\mu_N + \boldsymbol\nu_T\cdot C_T\boldsymbol\mu_T",
+                ),
+            ),
+            (
+                Row::Stress,
+                (
+                    m(
+                        r"\boldsymbol\sigma = \tfrac1V\sum_c\lVert\mathbf l^c\rVert\,[\mathbf f^c\otimes\mathbf n^c]^{sym}",
+                    ),
+                    m(&format!(
+                        r"\boldsymbol\sigma = {integral}[\mathbf t_\sigma\otimes\mathbf n]^{{sym}}{element}"
+                    )),
+                ),
+            ),
+            (
+                Row::Tangent,
+                (
+                    m(
+                        r"\mathcal C^{ep}_{tan} = \mathcal C^{el} - \tfrac1V\sum_c\frac{\lVert\mathbf l^c\rVert^2}{h}[\mathbf N k_N\mu_N + \mathbf T^T\cdot k_T\boldsymbol\mu_T]\otimes[\nu_N k_N\mathbf N + \boldsymbol\nu_T\cdot k_T\mathbf T]",
+                    ) + " ¹",
+                    m(&format!(
+                        r"\mathcal C^{{ep}}_{{tan}} = \mathcal C^{{el}} - {integral}\frac1h[\mathbf N C_N\mu_N + \mathbf T^T\cdot C_T\boldsymbol\mu_T]\otimes[\nu_N C_N\mathbf N + \boldsymbol\nu_T\cdot C_T\mathbf T]{element}"
+                    )) + " ¹",
+                ),
+            ),
+        ];
+        let a = latex_factor(&self.mapping);
+        let mut out = format!(
+            "Table 2 (D = {d}): the frictional granular assembly and the elasto-plastic microplane model. \
+             Column \"granular = · × microplane\": the factor, derived from $\\lVert\\mathbf l\\rVert = {}$, \
+             $k = {a}\\,C$ and $\\tfrac1V\\sum_c = \\tfrac NV\\langle\\cdot\\rangle$, that maps the microplane \
+             row onto the granular one (state mapped by $\\Delta\\mathbf l^{{pl}} = \\lVert\\mathbf l\\rVert\\,\\boldsymbol\\varepsilon^{{pl}}$; \
+             stress and tangent relative to the microplane weight ${}$). Column \"at states\": how the identity \
+             holds — exact in rational arithmetic at every rational state, or exact where the tangential \
+             stresses have rational norms and to rounding otherwise.\n\n\
+             | | Granular assembly | Microplane model | granular = · × microplane | at states |\n|---|---|---|---|---|\n",
+            latex_factor(&self.branch),
+            latex_rational(&microplane_weight(d).0),
+        );
+        for (row, (gc, mc)) in cells {
+            let mut factor = m(&latex_factor(self.factor(row)));
+            if row == Row::Multiplier {
+                factor = format!("{factor} ($h$: {})", m(&latex_factor(&self.h)));
+            }
+            if row == Row::Yield {
+                factor.push_str(" ($Y = 0$)");
+            }
+            let how = match row.identity() {
+                Identity::Exact => format!("exact: {}", yes(exact_row(row))),
+                Identity::RationalNorms => format!(
+                    "rational norms exact: {}; else to rounding: {}",
+                    yes(exact_row(row)),
+                    yes(rounding_row(row))
+                ),
+            };
+            out.push_str(&format!(
+                "| {} | {gc} | {mc} | {factor} | {how} |\n",
+                row.label()
+            ));
+        }
+        let rate = |cs: &[StateCheck], f: &dyn Fn(&StateCheck) -> bool| cs.iter().all(f);
+        let hits = |x: f64| if x == 0.0 { "reproduces" } else { "misses" };
+        out.push_str(&format!(
+            "\n¹ Corrected factor order (docs/corrections.md): $\\boldsymbol\\mu$ left, $\\boldsymbol\\nu$ right; \
+             the paper prints the transpose. At the exact states the corrected tangent applied to \
+             $\\dot{{\\boldsymbol\\varepsilon}}$ reproduces the stress rate of the flow rule exactly: {}; \
+             the printed order {} it under associated flow and {} it under non-associated flow.\n\n\
+             One model (eqs. 24 vs 43): with $k = {a}\\,C$ the stress and tangent factors are $1$, \
+             $\\dot\\gamma$ of the multiplier equals that of the flow rule, and $\\mathcal C^{{el}}$ is Table 1's: {}. \
+             The yield functions agree for $Y = 0$, the particle model's cohesionless case.\n",
+            yes(rate(exact, &|c| c.derived_rate == 0.0)),
+            hits(exact[0].printed_rate),
+            hits(exact[1].printed_rate),
+            yes(self.equivalent),
+        ));
+        out
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -249,5 +442,25 @@ mod tests {
     fn markdown_snapshots() {
         insta::assert_snapshot!("table1_d3", table1_markdown());
         insta::assert_snapshot!("table1_d2", table1_markdown_dim(2));
+    }
+
+    #[test]
+    fn table2_states_one_model_and_every_row() {
+        let md = table2_markdown();
+        assert!(md.contains("is Table 1's: yes"), "{md}");
+        assert!(!md.contains("NO"), "{md}");
+        for row in Row::ALL {
+            assert!(
+                md.contains(&format!("| {} |", row.label())),
+                "{row:?} missing:\n{md}"
+            );
+        }
+        assert!(table2_markdown_dim(1).starts_with("Table 2 could not be derived for D = 1"));
+    }
+
+    #[test]
+    fn table2_snapshots() {
+        insta::assert_snapshot!("table2_d3", table2_markdown());
+        insta::assert_snapshot!("table2_d2", table2_markdown_dim(2));
     }
 }
