@@ -12,6 +12,7 @@ use mohr_verify::example43::{
     ANGLE_TOLERANCE, AXIAL_STRAIN, Case, Example43, FINE_RULE, FRICTION, GROWTH_MARGIN, POISSON,
     Problem, RULE, SHEAR_STRAIN, STEPS, YOUNG,
 };
+use mohr_verify::markdown::{table2_markdown, table2_markdown_dim};
 use std::fmt::Write as _;
 
 fn fail(reason: impl ToString) -> ReportError {
@@ -336,6 +337,21 @@ fn summary(ex: &Example43, body: &mut String) {
     }
 }
 
+/// Table 2 as derived by mohr-verify, for spheres and discs.
+fn table2(body: &mut String) {
+    body.push_str(
+        "\n### Table 2, derived\n\n\
+         The two elasto-plastic models (§4.1–4.2) side by side, derived in exact rational \
+         arithmetic by mohr-verify (`mohr_verify::Table2::derive`; the rows checked at states by \
+         `mohr_verify::table2::StateCheck`, one code path for both columns, in rationals and in \
+         `f64`). The step-by-step agreement of mohr-core's two models is measured under \
+         Verification at a glance. **Spheres, $D = 3$:**\n\n",
+    );
+    body.push_str(&table2_markdown());
+    body.push_str("\n**Discs, $D = 2$** ($V$ is the area):\n\n");
+    body.push_str(&table2_markdown_dim(2));
+}
+
 pub(super) fn add(report: &mut Report) -> Result<(), ReportError> {
     let ex = Example43::run().map_err(fail)?;
     let mut body = String::new();
@@ -419,6 +435,7 @@ pub(super) fn add(report: &mut Report) -> Result<(), ReportError> {
     rule_check(&ex, &mut body)?;
     principal(&ex, &mut body);
     summary(&ex, &mut body);
+    table2(&mut body);
     report.sections.push(Section {
         title: "Elasto-plastic example (§4.3, Figs. 9–11)".into(),
         body,

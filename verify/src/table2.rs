@@ -321,7 +321,7 @@ pub struct StateCheck {
 
 impl StateCheck {
     /// Table 2 at an exact rational state in dimension `dim` (2 or 3) with `flow`:
-    /// 12 (3D) or 6 (2D) rational unit directions, tangential elastic strains of
+    /// 12 (3D) or 8 (2D) rational unit directions, tangential elastic strains of
     /// rational norm, $\tan\varphi = 3/4$, $Y = 0$, two thirds of the directions on the
     /// yield surface. Every row agrees exactly (`0.0`).
     ///
