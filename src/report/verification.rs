@@ -9,7 +9,7 @@ use mohr_verify::evidence::glance::{
     fd_cases, kuhn_tucker_cases, newton_cases, symmetry_cases, table2_cases, zero_step_cases,
 };
 use mohr_verify::evidence::kuhn_tucker::{DGAMMA_BASIS, PHI_BASIS};
-use mohr_verify::evidence::newton::{ITERATIONS_BASIS, ORDER_BASIS, RESIDUAL_FLOOR};
+use mohr_verify::evidence::newton::{ITERATIONS_NOTE, ORDER_BASIS, RESIDUAL_FLOOR};
 use mohr_verify::evidence::table2::{BRANCH_BASIS, TABLE2_BASIS};
 use mohr_verify::evidence::tangent::{
     EXACT_BASIS, FD_BASIS, LIMIT_BASIS, TRANSPOSE_BASIS, VISIBLE_BASIS,
@@ -204,13 +204,10 @@ fn newton(body: &mut String) -> Result<(), ReportError> {
             .ok_or_else(|| fail("no plastic step shows an order"))?;
         let most = steps
             .iter()
-            .map(|s| &s.iterations)
-            .max_by(|a, b| a.value.total_cmp(&b.value))
+            .map(|s| s.iterations)
+            .max()
             .ok_or_else(|| fail("no plastic step"))?;
-        let all = orders
-            .iter()
-            .copied()
-            .chain(steps.iter().map(|s| &s.iterations));
+        let all = orders.iter().copied();
         let _ = writeln!(
             body,
             "| {} | {} | k = {}: {} | {} | {} | {} | {} |",
@@ -223,13 +220,13 @@ fn newton(body: &mut String) -> Result<(), ReportError> {
                 .as_ref()
                 .map_or_else(String::new, |o| number(o.value, ROUNDING)),
             cell(lowest),
-            cell(most),
+            most,
             status(all)
         );
     }
     bases(
         body,
-        &[("Order", ORDER_BASIS), ("Iterations", ITERATIONS_BASIS)],
+        &[("Order", ORDER_BASIS), ("Iterations", ITERATIONS_NOTE)],
     );
     Ok(())
 }

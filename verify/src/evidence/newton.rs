@@ -13,8 +13,8 @@ pub const RESIDUAL_FLOOR: f64 = 1e-14;
 
 /// Basis of the order threshold.
 pub const ORDER_BASIS: &str = "quadratic convergence (order 2) with the exact tangent once the branch set has settled; an estimate from three residuals still carries the pre-asymptotic constant, and 1.8 tells 2 from 1 with margin";
-/// Basis of the iteration bound.
-pub const ITERATIONS_BASIS: &str = "quadratic convergence doubles the correct digits each iteration, so from ~1e-2 to 1e-14 takes ⌈log₂ 7⌉ = 3 iterations; the rest of the 8 allowed go to the pre-asymptotic ones while the set of sliding directions settles (4 to 5 on these paths)";
+/// Why the iterations are reported but not bounded: the claim is the order.
+pub const ITERATIONS_NOTE: &str = "reported, not bounded: once the branch set has settled, quadratic convergence takes ⌈log₂ 7⌉ = 3 iterations from ~1e-2 to 1e-14, but how many iterations the set of sliding directions takes to settle before that has no a-priori bound, and the driver's own limit (Options::max_iterations = 25, then it cuts the step) holds by construction; the claim is the observed order";
 
 /// The order estimated from the last three residuals at or above `floor`,
 /// $p = \ln(r_k/r_{k-1})/\ln(r_{k-1}/r_{k-2})$; `None` with fewer than three.
@@ -34,14 +34,14 @@ pub struct PlasticStep {
     pub step: usize,
     /// Its Newton residuals, in units of the stress scale.
     pub residuals: Vec<f64>,
-    /// Its Newton iterations against their bound.
-    pub iterations: Measurement,
+    /// Its Newton iterations (reported, not bounded: see [`ITERATIONS_NOTE`]).
+    pub iterations: usize,
     /// The observed order (at least 1.8), when three residuals lie above [`RESIDUAL_FLOOR`].
     pub order: Option<Measurement>,
 }
 
 /// The plastic steps (a direction slid) of `history`, with their residuals,
-/// iterations and observed order.
+/// iterations and observed order (the only measurement: see [`ITERATIONS_NOTE`]).
 pub fn newton_orders<const D: usize, const M: usize>(history: &History<D, M>) -> Vec<PlasticStep> {
     history
         .records
@@ -50,12 +50,7 @@ pub fn newton_orders<const D: usize, const M: usize>(history: &History<D, M>) ->
         .map(|r| PlasticStep {
             step: r.step,
             residuals: r.residuals.clone(),
-            iterations: Measurement {
-                value: r.iterations as f64,
-                bound: Bound::AtMost,
-                tolerance: 8.0,
-                basis: ITERATIONS_BASIS,
-            },
+            iterations: r.iterations,
             order: observed_order(&r.residuals, RESIDUAL_FLOOR).map(|p| Measurement {
                 value: p,
                 bound: Bound::AtLeast,
