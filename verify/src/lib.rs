@@ -20,6 +20,7 @@
 //! | Fig. 4: $C_N/E$, $C_T/E$ over $\nu$ | [`fig4::fig4_rows`], [`fig4::fig4_csv`] |
 //! | V–D–T split (Bažant–Gambarova; Carol–Jirásek–Bažant 2001) | [`vdt::vdt_relations`], [`vdt::vdt_from_lame`] |
 //! | eqs. 53–68, Table 2: tangents, Kuhn–Tucker, Newton order as measurements with their tolerances | [`evidence`] |
+//! | eqs. 48–68: one property battery for every elasto-plastic model (random laws, paths, rules, rotations) | [`battery`] |
 //!
 //! The coefficients are derived, never typed in: each entry of a tensor product
 //! is expanded into a polynomial in $\mathbf n$, averaged with the exact
@@ -47,6 +48,7 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
+pub mod battery;
 pub mod coefficients;
 pub mod decimal;
 pub mod engineering;

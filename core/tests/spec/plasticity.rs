@@ -1,221 +1,111 @@
-//! The elasto-plastic kernel and models of the paper's §4 (eqs. 48–68):
-//! unloading, Table 2 as a fact, objectivity, the tension/apex policy, the
-//! batch and the vector dispatch. The finite-difference tangents, their
-//! symmetry, the zero-step limit of eqs. 58/68 and Kuhn–Tucker after every
-//! step are measured by `mohr_verify::evidence` and asserted in
-//! `verify/tests/spec/evidence.rs` (and printed by the report).
+//! The elasto-plastic kernel and models of the paper's §4 (eqs. 48–68): the
+//! property battery of `mohr_verify::battery` on the models of this crate,
+//! the tension/apex policy, the batch and the vector dispatch. The battery
+//! runs here on fixed cases so that CI's optimized run of these tests
+//! (`cargo test --release -p mohr-core --test spec plasticity::`) puts the
+//! vectorized update through it; on random laws, paths, rules and rotations
+//! it runs in `verify/tests/spec/battery.rs`. The finite-difference tangents,
+//! their symmetry, the zero-step limit of eqs. 58/68, Kuhn–Tucker and Table 2
+//! on the report's cases are measured by `mohr_verify::evidence` and asserted
+//! in `verify/tests/spec/evidence.rs`.
 //!
-//! Tolerances. Identities that hold in exact arithmetic (Table 2,
-//! objectivity) are checked to 1e-12 relative: a few hundred roundings of
-//! O(1) data.
+//! Tolerances. Identities that hold in exact arithmetic are checked to
+//! 1e-12 relative: a few hundred roundings of O(1) data.
 
 use mohr_core::check::rel_err_slice;
 use mohr_core::granular::continuum::Packing;
 use mohr_core::plasticity::kernel::return_map;
-use mohr_core::plasticity::{
-    Branch, ContactGroup, Dispatch, Flow, Law, Model, Model2, Model3, State,
-};
-use mohr_core::tensor::mandel::{self, MandelMatrix, MandelVector};
-use mohr_core::{Material, NormalTangential, Tensor2, Vector};
-
-const E: f64 = 30000.0;
+use mohr_core::plasticity::{Branch, Dispatch, Flow, Law, Model, Model2, Model3, State};
+use mohr_core::tensor::mandel::{MandelMatrix, MandelVector};
+use mohr_core::{NormalTangential, Vector};
+use mohr_verify::battery::check::run_case;
+use mohr_verify::battery::{Contacts, LawSpec, Microplanes, PathSpec, RotationSpec};
+use mohr_verify::evidence::cases::{self, branches, mixed_path, run};
 
 fn moduli(nu: f64) -> NormalTangential {
-    Material::new(E, nu, 30.0).moduli().unwrap()
+    cases::moduli(nu).unwrap()
 }
 
 fn law(flow: Flow, y: f64, h: f64) -> Law {
-    Material::new(E, 0.2, 30.0)
-        .with_yield(y)
-        .with_flow(flow)
-        .with_hardening(h)
-        .law()
-        .unwrap()
+    cases::law(flow, y, h).unwrap()
 }
 
 fn points3(name: &str) -> Vec<(Vector<3>, f64)> {
-    let rule = mohr_quadrature::sphere(name).unwrap();
-    let dirs = rule.directions().unwrap();
-    dirs.iter()
-        .map(|(n, w)| (Vector::<3>::from(*n), w))
-        .collect()
+    cases::points3(name).unwrap()
 }
 
 fn microplane(flow: Flow, y: f64, h: f64) -> Model3 {
-    Model::microplane(points3("bazant-oh:21"), law(flow, y, h)).unwrap()
+    cases::microplane(flow, y, h).unwrap()
 }
 
-/// Contacts of a 2-D assembly on `n` equally spaced directions with unequal
-/// branch lengths and multiplicities.
 fn assembly2n(flow: Flow, n: usize) -> Model2 {
-    let contacts: Vec<ContactGroup<2>> = (0..n)
-        .map(|i| {
-            let a = std::f64::consts::PI * (i as f64 + 0.3) / n as f64;
-            ContactGroup {
-                normal: [a.cos(), a.sin()],
-                length: 1.0 + 0.1 * (i % 3) as f64,
-                multiplicity: 2.0 + (i % 5) as f64,
-            }
-        })
-        .collect();
-    let c = Law::coulomb(2.0e5, 6.0e4, 30.0, flow).unwrap();
-    Model::assembly(&contacts, 40.0, c).unwrap()
+    cases::assembly2(flow, n).unwrap()
 }
 
-/// Runs `path` from the virgin state; returns the states before and after the last step.
-fn run<const D: usize, const M: usize>(
-    model: &Model<D, M>,
-    path: &[MandelVector<M>],
-) -> (State<D>, State<D>)
-where
-    mohr_core::Dim<D>: mohr_core::MandelDim<M>,
-{
-    let mut from = model.initial_state();
-    let mut to = model.initial_state();
-    for (k, eps) in path.iter().enumerate() {
-        if k > 0 {
-            std::mem::swap(&mut from, &mut to);
-        }
-        model.stress(&from, eps, &mut to);
-    }
-    (from, to)
-}
-
-/// A strain path: pressure `p` and deviator `dev` at the first step, then
-/// three increments `inc`, strains of order 1e-3.
-fn path<const M: usize>(p: f64, dev: [f64; M], inc: [f64; M], dim: usize) -> Vec<MandelVector<M>> {
-    let mut e0 = MandelVector::<M>::from(dev) * 1e-3;
-    for i in 0..dim {
-        e0[i] -= p * 1e-3;
-    }
-    let d = MandelVector::<M>::from(inc) * 0.5e-3;
-    (0..4).map(|k| e0 + d * k as f64).collect()
-}
-
-/// A path that mixes elastic, sliding and open directions in D = 3.
-fn mixed_path() -> Vec<MandelVector<6>> {
-    path(
-        0.3,
-        [-1.0, 0.6, 0.1, 0.3, -0.2, 0.5],
-        [-0.4, 0.3, 0.0, 0.2, 0.1, -0.3],
-        3,
-    )
-}
-
-fn branches<const D: usize>(s: &State<D>) -> [usize; 3] {
-    let count = |b| s.branch.iter().filter(|&&x| x == b).count();
-    [
-        count(Branch::Elastic),
-        count(Branch::Sliding),
-        count(Branch::Open),
-    ]
-}
-
+/// The battery (consistency, symmetry, Kuhn–Tucker and objectivity after
+/// every step; continuum tangent and unloading after the last) on fixed
+/// cases of each family of this crate: compression with shear (sliding,
+/// nothing open: the unloading and zero-step checks apply) and a path that
+/// mixes elastic, sliding and open directions, with and without cohesion and
+/// hardening, both flow rules, the identity and a rotation.
 #[test]
-fn unloading_from_a_plastic_state_returns_the_elastic_tangent() {
-    // Compression with shear: sliding, no opening.
-    let p = path(
-        3.0,
-        [-1.0, 0.2, 0.1, 2.4, 0.0, 1.3],
-        [-0.3, 0.1, 0.0, 1.0, 0.1, 0.5],
-        3,
-    );
-    for flow in [Flow::Associated, Flow::NonAssociated] {
-        let m = microplane(flow, 0.0, 0.0);
-        let (_, at) = run(&m, &p);
-        let [_, sl, op] = branches(&at);
-        assert!(sl > 0 && op == 0, "sliding {sl}, open {op}");
-        let back = p[3] - (p[3] - p[2]) * 1e-3;
-        let mut to = m.initial_state();
-        let mut c = MandelMatrix::<6>::zeros();
-        m.stress_tangent(&at, &back, &mut to, &mut c);
-        assert_eq!(branches(&to), [m.len(), 0, 0]);
-        assert_eq!(&c, m.elastic_tangent());
-    }
-}
-
-/// Table 2 as a fact: contacts on a rule's directions with $k = \frac{3V}{4Nr^2}C$
-/// and Drucker–Prager microplanes with $Y = 0$ give the same stress and tangent
-/// at every step.
-#[test]
-fn table_2_assembly_equals_microplanes_step_by_step() {
-    let sphere = mohr_quadrature::sphere("bazant-oh:37").unwrap();
-    let rule = sphere.directions().unwrap();
-    let c = moduli(0.15);
-    let r = 0.37;
-    for flow in [Flow::Associated, Flow::NonAssociated] {
-        let mp = Model::microplane_on_rule(rule, Law::coulomb(c.c_n, c.c_t, 30.0, flow).unwrap())
-            .unwrap();
-        let packing = Packing {
-            contacts: 5000.0,
-            radius: r,
-            volume: 12.5,
-        };
-        let ks = packing.from_microplane::<3>(&c);
-        let k = Law::coulomb(ks.k_n, ks.k_t, 30.0, flow).unwrap();
-        let asm = Model::assembly_on_rule(rule, &packing, k).unwrap();
-        let (mut fm, mut tm) = (mp.initial_state(), mp.initial_state());
-        let (mut fa, mut ta) = (asm.initial_state(), asm.initial_state());
-        let mut seen = [0; 3];
-        for eps in mixed_path().into_iter().chain(path(
-            0.8,
-            [0.3, -0.2, 0.5, -0.4, 0.2, 0.1],
-            [0.5, -0.6, 0.1, 0.2, -0.4, 0.3],
-            3,
-        )) {
-            let (mut cm, mut ca) = (MandelMatrix::<6>::zeros(), MandelMatrix::<6>::zeros());
-            let sm = mp.stress_tangent(&fm, &eps, &mut tm, &mut cm);
-            let sa = asm.stress_tangent(&fa, &eps, &mut ta, &mut ca);
-            assert!(rel_err_slice(sa.as_slice(), sm.as_slice()) < 1e-12);
-            assert!(rel_err_slice(ca.as_slice(), cm.as_slice()) < 1e-12);
-            assert_eq!(ta.branch, tm.branch);
-            // The multiplier of a contact is that of its plane times ‖l‖ = 2r.
-            for (ga, gm) in ta.gamma.iter().zip(&tm.gamma) {
-                assert!((ga - 2.0 * r * gm).abs() <= 1e-12 * (2.0 * r * gm.abs()).max(1e-3));
-            }
-            let b = branches(&tm);
-            (0..3).for_each(|i| seen[i] += b[i]);
-            std::mem::swap(&mut fm, &mut tm);
-            std::mem::swap(&mut fa, &mut ta);
-        }
-        assert!(
-            seen.iter().all(|&s| s > 0),
-            "{flow:?}: branches seen {seen:?}"
-        );
-    }
-}
-
-/// Objectivity: rotating the strain path and the directions together rotates
-/// the stress and the tangent.
-#[test]
-fn rotating_path_and_rule_together_rotates_the_response() {
-    let q = nalgebra::Matrix3::from(mohr_quadrature::random_rotation::<3>(11)).transpose();
-    let pts = points3("bazant-oh:21");
-    let rotated: Vec<_> = pts.iter().map(|(n, w)| (q * n, *w)).collect();
-    let rot = |e: &MandelVector<6>| {
-        let t: Tensor2<3> = mandel::to_tensor2(e);
-        mandel::from_tensor2::<3, 6>(&(q * t * q.transpose()))
+fn battery_on_fixed_cases_of_every_family() {
+    let compressed = PathSpec {
+        pressure: 300,
+        deviator: [-100, 20, 10, 240, 0, 130],
+        increment: [-30, 10, 0, 100, 10, 50],
     };
+    let mixed = PathSpec {
+        pressure: 30,
+        deviator: [-100, 60, 10, 30, -20, 50],
+        increment: [-40, 30, 0, 20, 10, -30],
+    };
+    let in_2d = PathSpec {
+        pressure: 50,
+        deviator: [-100, 50, 70],
+        increment: [-50, 20, 40],
+    };
+    let sphere = Microplanes::sphere("bazant-oh:21").unwrap();
+    let circle = Microplanes::circle("circle:12").unwrap();
+    let contacts3 = Contacts::sphere("bazant-oh:37").unwrap();
+    let contacts2 = Contacts::fan(16);
+    let (mut unloaded, mut limits) = (0, 0);
     for flow in [Flow::Associated, Flow::NonAssociated] {
-        let l = law(flow, 1.0, 500.0);
-        let a = Model::microplane(pts.clone(), l).unwrap();
-        let b = Model::microplane(rotated.clone(), l).unwrap();
-        let (mut fa, mut ta) = (a.initial_state(), a.initial_state());
-        let (mut fb, mut tb) = (b.initial_state(), b.initial_state());
-        let probe = MandelVector::<6>::from([0.3, -0.1, 0.7, 0.2, -0.5, 0.4]);
-        for eps in mixed_path() {
-            let (mut ca, mut cb) = (MandelMatrix::<6>::zeros(), MandelMatrix::<6>::zeros());
-            let sa = a.stress_tangent(&fa, &eps, &mut ta, &mut ca);
-            let sb = b.stress_tangent(&fb, &rot(&eps), &mut tb, &mut cb);
-            assert!(rel_err_slice(sb.as_slice(), rot(&sa).as_slice()) < 1e-12);
-            let lhs = cb * rot(&probe);
-            let rhs = rot(&(ca * probe));
-            assert!(rel_err_slice(lhs.as_slice(), rhs.as_slice()) < 1e-12);
-            assert_eq!(ta.branch, tb.branch);
-            std::mem::swap(&mut fa, &mut ta);
-            std::mem::swap(&mut fb, &mut tb);
+        for (y, h) in [(0, 0), (3, 5), (3, -5)] {
+            let l = LawSpec {
+                flow,
+                nu_percent: 20,
+                friction_degrees: 30,
+                yield_tenthousandths: y,
+                hardening_percent: h,
+            };
+            for seed in [0, 11] {
+                let r = RotationSpec { seed };
+                let what = format!("{l:?}, {r:?}");
+                for p in [&compressed, &mixed] {
+                    for report in [
+                        run_case(&sphere, &l, p, &r),
+                        run_case(&contacts3, &l, p, &r),
+                    ] {
+                        let report = report.unwrap_or_else(|e| panic!("{what}: {e}"));
+                        unloaded += usize::from(report.unloaded);
+                        limits += usize::from(report.zero_step.is_some());
+                    }
+                }
+                for report in [
+                    run_case(&circle, &l, &in_2d, &r),
+                    run_case(&contacts2, &l, &in_2d, &r),
+                ] {
+                    report.unwrap_or_else(|e| panic!("{what}: {e}"));
+                }
+            }
         }
     }
+    // The fixed cases reach the states the last two checks need.
+    assert!(
+        unloaded > 0 && limits > 0,
+        "unloaded {unloaded}, limits {limits}"
+    );
 }
 
 /// The tension policy, directly on one direction (Y = 0, μ_N = 0): sliding

@@ -4,7 +4,8 @@
 //! directions.
 
 use super::EvidenceError;
-use mohr_core::plasticity::{Branch, ContactGroup, Flow, Law, Model, State};
+use crate::battery::{Contacts, Family, Microplanes, RotationSpec};
+use mohr_core::plasticity::{Branch, Flow, Law, Model, State};
 use mohr_core::{Dim, MandelDim, MandelVector, Material, NormalTangential, Vector};
 
 /// Young's modulus of the cases, N/mm² (§4.3).
@@ -45,12 +46,7 @@ pub fn law(flow: Flow, y: f64, h: f64) -> Result<Law, EvidenceError> {
 /// # Errors
 /// [`EvidenceError::Quadrature`] for an unknown rule.
 pub fn points3(name: &str) -> Result<Vec<(Vector<3>, f64)>, EvidenceError> {
-    let rule = mohr_quadrature::sphere(name)?;
-    let dirs = rule.directions()?;
-    Ok(dirs
-        .iter()
-        .map(|(n, w)| (Vector::<3>::from(*n), w))
-        .collect())
+    Ok(Microplanes::sphere(name)?.points().to_vec())
 }
 
 /// Drucker–Prager microplanes on [`RULE`] with [`law`]`(flow, y, h)`.
@@ -62,23 +58,13 @@ pub fn microplane(flow: Flow, y: f64, h: f64) -> Result<Model<3, 6>, EvidenceErr
 }
 
 /// Contacts of a 2-D assembly on `n` equally spaced directions with unequal
-/// branch lengths and multiplicities, Coulomb friction ($Y = 0$).
+/// branch lengths and multiplicities ([`Contacts::fan`]), Coulomb friction ($Y = 0$).
 ///
 /// # Errors
 /// As [`law`].
 pub fn assembly2(flow: Flow, n: usize) -> Result<Model<2, 3>, EvidenceError> {
-    let contacts: Vec<ContactGroup<2>> = (0..n)
-        .map(|i| {
-            let a = std::f64::consts::PI * (i as f64 + 0.3) / n as f64;
-            ContactGroup {
-                normal: [a.cos(), a.sin()],
-                length: 1.0 + 0.1 * (i % 3) as f64,
-                multiplicity: 2.0 + (i % 5) as f64,
-            }
-        })
-        .collect();
     let c = Law::coulomb(2.0e5, 6.0e4, FRICTION, flow)?;
-    Ok(Model::assembly(&contacts, 40.0, c)?)
+    Contacts::fan(n).model(c, &RotationSpec::default())
 }
 
 /// The driver's model: microplanes on [`DRIVER_RULE`], $\nu = 0.2$, cohesion `y`.

@@ -1,6 +1,7 @@
 //! The checks of `mohr_verify::evidence` asserted against their tolerances
 //! on the standard cases the report prints, each with a planted fault that
-//! shows the check can fail, and as property tests on random strain paths.
+//! shows the check can fail. On random laws, paths, rules and rotations the
+//! same checks run in the battery (`battery.rs`).
 //!
 //! Tolerances are the measurements' own, derived from the math (see
 //! `verify/src/evidence/`): finite differences $< 10^{-6}$ (truncation
@@ -9,26 +10,15 @@
 
 use mohr_core::granular::continuum::Packing;
 use mohr_core::plasticity::{Flow, Law, Model};
-use mohr_verify::evidence::cases::{
-    TABLE2_RULE, assembly2, branches, microplane, mixed_path, moduli, path, run,
-};
+use mohr_verify::evidence::cases::{TABLE2_RULE, branches, microplane, mixed_path, moduli, run};
 use mohr_verify::evidence::glance::{
     fd_cases, kuhn_tucker_cases, newton_cases, symmetry_cases, table2_cases, zero_step_cases,
 };
-use mohr_verify::evidence::kuhn_tucker::{kuhn_tucker_path, kuhn_tucker_step};
+use mohr_verify::evidence::kuhn_tucker::kuhn_tucker_step;
 use mohr_verify::evidence::newton::{RESIDUAL_FLOOR, observed_order};
 use mohr_verify::evidence::table2::table2_agreement;
 use mohr_verify::evidence::tangent::{fd_error_of, fd_tangent_error, zero_step_limit};
 use mohr_verify::{Bound, EvidenceError, Measurement};
-use proptest::prelude::*;
-
-fn flow_of(assoc: bool) -> Flow {
-    if assoc {
-        Flow::Associated
-    } else {
-        Flow::NonAssociated
-    }
-}
 
 #[test]
 fn a_measurement_holds_only_on_its_side_of_the_tolerance() {
@@ -292,55 +282,4 @@ fn kuhn_tucker_check_catches_an_unreturned_state() {
     assert!(branches(&to)[1] > 0);
     assert!(kuhn_tucker_step(&m, &to, &p[3]).max_phi.holds());
     assert!(!kuhn_tucker_step(&m, &from, &p[3]).max_phi.holds());
-}
-
-proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
-
-    #[test]
-    fn microplane_tangent_matches_fd(
-        p in -0.5f64..1.5,
-        dev in prop::array::uniform6(-1.0f64..1.0),
-        inc in prop::array::uniform6(-1.0f64..1.0),
-        assoc in any::<bool>(),
-        y in prop::sample::select(vec![0.0, 3.0]),
-        h in prop::sample::select(vec![0.0, 3000.0, -2000.0]),
-    ) {
-        let m = microplane(flow_of(assoc), y, h).unwrap();
-        let pth = path(p, dev, inc, 3);
-        let (from, _) = run(&m, &pth);
-        let err = fd_tangent_error(&m, &from, &pth[3]);
-        prop_assert!(err.holds(), "FD error {:e}", err.value);
-    }
-
-    #[test]
-    fn assembly_2d_tangent_matches_fd(
-        p in -0.5f64..1.5,
-        dev in prop::array::uniform3(-1.0f64..1.0),
-        inc in prop::array::uniform3(-1.0f64..1.0),
-        assoc in any::<bool>(),
-    ) {
-        let m = assembly2(flow_of(assoc), 16).unwrap();
-        let pth = path(p, dev, inc, 2);
-        let (from, _) = run(&m, &pth);
-        let err = fd_tangent_error(&m, &from, &pth[3]);
-        prop_assert!(err.holds(), "FD error {:e}", err.value);
-    }
-
-    /// Kuhn–Tucker (eqs. 53, 64) after every step of a random path:
-    /// Φ ≤ 0, Δγ ≥ 0, Φ·Δγ = 0, to 1e-12 of the traction scale k_N‖ε‖.
-    #[test]
-    fn kuhn_tucker_after_every_step(
-        p in -0.5f64..1.5,
-        dev in prop::array::uniform6(-1.0f64..1.0),
-        inc in prop::array::uniform6(-1.0f64..1.0),
-        assoc in any::<bool>(),
-        h in prop::sample::select(vec![0.0, 3000.0, -2000.0]),
-    ) {
-        let m = microplane(flow_of(assoc), 2.0, h).unwrap();
-        let k = kuhn_tucker_path(&m, &path(p, dev, inc, 3)).unwrap();
-        prop_assert!(k.max_phi.holds(), "Φ = {}", k.max_phi.value);
-        prop_assert!(k.min_dgamma.holds());
-        prop_assert!(k.max_active_phi.holds(), "|Φ| = {} with Δγ > 0", k.max_active_phi.value);
-    }
 }

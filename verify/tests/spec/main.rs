@@ -1,4 +1,5 @@
 //! The integration tests of mohr-verify, one binary with a module per subject.
 
+mod battery;
 mod evidence;
 mod rules_fabric;

@@ -1,0 +1,268 @@
+//! The property battery (`mohr_verify::battery`) on every elasto-plastic
+//! model family — microplanes on sphere and circle rules, contact
+//! assemblies in D = 2 and 3 — with random laws, paths, rules and rotations,
+//! by proptest (a fixed seed, so the printed figures are reproducible) and
+//! by quickcheck (fresh cases each run); and the planted faults that show
+//! the battery can fail.
+//!
+//! The figures per family (case counts, worst FD error, asymmetries, …):
+//! `cargo test -p mohr-verify --test spec battery:: -- --nocapture`.
+
+use mohr_core::plasticity::{Flow, Law, Model};
+use mohr_core::{Dim, MandelDim};
+use mohr_verify::battery::check::{BatteryError, Check, Tally, run_case};
+use mohr_verify::battery::random::{law, path, rotation};
+use mohr_verify::battery::{Contacts, Family, LawSpec, Microplanes, PathSpec, RotationSpec};
+use mohr_verify::evidence::EvidenceError;
+use mohr_verify::evidence::tangent::EXACT_BASIS;
+use mohr_verify::{Bound, Measurement};
+use proptest::test_runner::{Config, RngAlgorithm, TestCaseError, TestRng, TestRunner};
+use quickcheck::{Arbitrary, Gen, QuickCheck, TestResult};
+use std::cell::RefCell;
+
+/// Sphere rules of the microplane and D = 3 contact families.
+const SPHERE_RULES: [&str; 4] = [
+    "bazant-oh:21",
+    "bazant-oh:37",
+    "lebedev:17",
+    "icosahedral:61",
+];
+/// Circle rules of the D = 2 microplane family.
+const CIRCLE_RULES: [&str; 4] = ["circle:8", "circle:12", "circle:16", "circle:24"];
+/// Contact counts of the D = 2 contact family.
+const FAN_SIZES: [usize; 4] = [6, 9, 16, 19];
+
+fn microplanes3() -> Vec<Microplanes<3>> {
+    SPHERE_RULES
+        .iter()
+        .map(|r| Microplanes::sphere(r).unwrap())
+        .collect()
+}
+
+fn microplanes2() -> Vec<Microplanes<2>> {
+    CIRCLE_RULES
+        .iter()
+        .map(|r| Microplanes::circle(r).unwrap())
+        .collect()
+}
+
+fn contacts3() -> Vec<Contacts<3>> {
+    SPHERE_RULES
+        .iter()
+        .map(|r| Contacts::sphere(r).unwrap())
+        .collect()
+}
+
+fn contacts2() -> Vec<Contacts<2>> {
+    FAN_SIZES.iter().map(|&n| Contacts::fan(n)).collect()
+}
+
+/// Cases per family and per runner.
+const CASES: u32 = 256;
+
+/// Runs the battery by proptest on `CASES` random cases of `families` (a
+/// random member each) and prints the tally.
+fn proptest_battery<const D: usize, const M: usize, F: Family<D, M>>(kind: &str, families: &[F])
+where
+    Dim<D>: MandelDim<M>,
+{
+    let tally = RefCell::new(Tally::default());
+    let config = Config {
+        cases: CASES,
+        failure_persistence: None,
+        ..Config::default()
+    };
+    let rng = TestRng::deterministic_rng(RngAlgorithm::ChaCha);
+    let mut runner = TestRunner::new_with_rng(config, rng);
+    let strategy = (0..families.len(), law(), path::<M>(), rotation());
+    let result = runner.run(&strategy, |(i, l, p, r)| {
+        let report = run_case(&families[i], &l, &p, &r)
+            .map_err(|e| TestCaseError::fail(format!("{}: {e}", families[i].label())))?;
+        tally.borrow_mut().add(&report);
+        Ok(())
+    });
+    if let Err(e) = result {
+        panic!("{kind}: {e}");
+    }
+    let t = tally.into_inner();
+    println!("battery (proptest), {kind}: {t}");
+    assert_eq!(t.cases, CASES as usize);
+    // The random cases exercise what the checks are about.
+    assert!(t.sliding_steps > 0 && t.non_associated > 0, "{kind}: {t}");
+    assert!(
+        t.zero_step_cases > 0 && t.unloading_cases > 0,
+        "{kind}: {t}"
+    );
+}
+
+#[test]
+fn battery_on_microplanes_in_3d() {
+    proptest_battery::<3, 6, _>("microplanes, D = 3", &microplanes3());
+}
+
+#[test]
+fn battery_on_microplanes_in_2d() {
+    proptest_battery::<2, 3, _>("microplanes, D = 2", &microplanes2());
+}
+
+#[test]
+fn battery_on_contacts_in_3d() {
+    proptest_battery::<3, 6, _>("contacts, D = 3", &contacts3());
+}
+
+#[test]
+fn battery_on_contacts_in_2d() {
+    proptest_battery::<2, 3, _>("contacts, D = 2", &contacts2());
+}
+
+/// Which member of a family list a quickcheck case takes.
+#[derive(Debug, Clone, Copy)]
+struct Member(usize);
+
+impl Arbitrary for Member {
+    fn arbitrary(g: &mut Gen) -> Self {
+        Self(usize::arbitrary(g) % 4)
+    }
+
+    fn shrink(&self) -> Box<dyn Iterator<Item = Self>> {
+        Box::new(self.0.shrink().map(Self))
+    }
+}
+
+fn verdict<const D: usize, const M: usize>(
+    family: &impl Family<D, M>,
+    l: &LawSpec,
+    p: &PathSpec<M>,
+    r: &RotationSpec,
+) -> TestResult
+where
+    Dim<D>: MandelDim<M>,
+{
+    match run_case(family, l, p, r) {
+        Ok(_) => TestResult::passed(),
+        Err(e) => TestResult::error(format!("{}: {e}", family.label())),
+    }
+}
+
+fn quickcheck_3d(
+    m: Member,
+    contacts: bool,
+    l: LawSpec,
+    p: PathSpec<6>,
+    r: RotationSpec,
+) -> TestResult {
+    let name = SPHERE_RULES[m.0 % SPHERE_RULES.len()];
+    if contacts {
+        verdict(&Contacts::sphere(name).unwrap(), &l, &p, &r)
+    } else {
+        verdict(&Microplanes::sphere(name).unwrap(), &l, &p, &r)
+    }
+}
+
+fn quickcheck_2d(
+    m: Member,
+    contacts: bool,
+    l: LawSpec,
+    p: PathSpec<3>,
+    r: RotationSpec,
+) -> TestResult {
+    if contacts {
+        verdict(&Contacts::fan(FAN_SIZES[m.0 % FAN_SIZES.len()]), &l, &p, &r)
+    } else {
+        let name = CIRCLE_RULES[m.0 % CIRCLE_RULES.len()];
+        verdict(&Microplanes::circle(name).unwrap(), &l, &p, &r)
+    }
+}
+
+#[test]
+fn battery_by_quickcheck_in_3d() {
+    QuickCheck::new()
+        .tests(u64::from(CASES))
+        .quickcheck(quickcheck_3d as fn(_, _, _, _, _) -> TestResult);
+}
+
+#[test]
+fn battery_by_quickcheck_in_2d() {
+    QuickCheck::new()
+        .tests(u64::from(CASES))
+        .quickcheck(quickcheck_2d as fn(_, _, _, _, _) -> TestResult);
+}
+
+/// A law of the battery: friction 30°, ν = 0.2, `y` and `h` in its units.
+fn spec(flow: Flow, y: u8, h: i8) -> LawSpec {
+    LawSpec {
+        flow,
+        nu_percent: 20,
+        friction_degrees: 30,
+        yield_tenthousandths: y,
+        hardening_percent: h,
+    }
+}
+
+/// Compression with shear: directions slide, none opens.
+fn compressed() -> PathSpec<6> {
+    PathSpec {
+        pressure: 300,
+        deviator: [-100, 20, 10, 240, 0, 130],
+        increment: [-30, 10, 0, 100, 10, 50],
+    }
+}
+
+/// Under non-associated flow with sliding the tangent is not symmetric: the
+/// battery demands the asymmetry, and the associated bound would reject it.
+#[test]
+fn non_associated_sliding_fails_the_symmetry_of_associated_flow() {
+    let family = Microplanes::sphere("bazant-oh:21").unwrap();
+    let r = run_case(
+        &family,
+        &spec(Flow::NonAssociated, 0, 0),
+        &compressed(),
+        &RotationSpec { seed: 11 },
+    )
+    .unwrap();
+    let least = r.least_sliding_asymmetry.unwrap();
+    let as_associated = Measurement {
+        value: least,
+        bound: Bound::AtMost,
+        tolerance: 1e-12,
+        basis: EXACT_BASIS,
+    };
+    assert!(!as_associated.holds(), "asymmetry {least:e}");
+    assert!(r.unloaded && r.zero_step.is_some(), "{r:?}");
+}
+
+/// A family whose model forgets the rotation: the battery's objectivity check fails.
+struct Unrotated(Microplanes<3>);
+
+impl Family<3, 6> for Unrotated {
+    fn label(&self) -> String {
+        "microplanes that ignore the rotation".into()
+    }
+
+    fn stiffness(&self, nu: f64) -> Result<mohr_core::NormalTangential, EvidenceError> {
+        Family::<3, 6>::stiffness(&self.0, nu)
+    }
+
+    fn model(&self, law: Law, _: &RotationSpec) -> Result<Model<3, 6>, EvidenceError> {
+        self.0.model(law, &RotationSpec::default())
+    }
+}
+
+#[test]
+fn a_model_that_ignores_the_rotation_fails_objectivity() {
+    let family = Unrotated(Microplanes::sphere("bazant-oh:21").unwrap());
+    let l = spec(Flow::Associated, 0, 0);
+    assert!(run_case(&family, &l, &compressed(), &RotationSpec::default()).is_ok());
+    let e = run_case(&family, &l, &compressed(), &RotationSpec { seed: 11 }).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            BatteryError::Failed {
+                check: Check::Objectivity,
+                ..
+            }
+        ),
+        "{e}"
+    );
+    println!("planted fault: {e}");
+}
