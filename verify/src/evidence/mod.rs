@@ -14,10 +14,11 @@
 //! | $\Phi \le 0$, $\Delta\gamma \ge 0$, $\Phi\,\Delta\gamma = 0$ after every step | eqs. 53, 64 | [`kuhn_tucker::kuhn_tucker_path`] |
 //!
 //! The functions are generic over the dimension and take a
-//! [`Model`](mohr_core::plasticity::Model), so that a battery over any model can grow from them;
-//! [`cases`] holds the materials and strain paths of the tests, and
-//! [`glance`] runs every check on them, as the report shows them. Everything is
-//! deterministic: fixed paths, no random numbers.
+//! [`Model`](mohr_core::plasticity::Model); the property battery
+//! ([`crate::battery`]) runs them on random laws, paths, rules and rotations
+//! of any model family. [`cases`] holds the materials and strain paths of the
+//! tests, and [`glance`] runs every check on them, as the report shows them.
+//! Everything here is deterministic: fixed paths, no random numbers.
 
 pub mod cases;
 pub mod glance;

@@ -60,6 +60,17 @@ fn contacts2() -> Vec<Contacts<2>> {
 /// Cases per family and per runner.
 const CASES: u32 = 256;
 
+/// A proptest runner of `CASES` cases with a fixed seed, so that the
+/// printed figures are reproducible.
+fn runner() -> TestRunner {
+    let config = Config {
+        cases: CASES,
+        failure_persistence: None,
+        ..Config::default()
+    };
+    TestRunner::new_with_rng(config, TestRng::deterministic_rng(RngAlgorithm::ChaCha))
+}
+
 /// Runs the battery by proptest on `CASES` random cases of `families` (a
 /// random member each) and prints the tally.
 fn proptest_battery<const D: usize, const M: usize, F: Family<D, M>>(kind: &str, families: &[F])
@@ -67,13 +78,7 @@ where
     Dim<D>: MandelDim<M>,
 {
     let tally = RefCell::new(Tally::default());
-    let config = Config {
-        cases: CASES,
-        failure_persistence: None,
-        ..Config::default()
-    };
-    let rng = TestRng::deterministic_rng(RngAlgorithm::ChaCha);
-    let mut runner = TestRunner::new_with_rng(config, rng);
+    let mut runner = runner();
     let strategy = (0..families.len(), law(), path::<M>(), rotation());
     let result = runner.run(&strategy, |(i, l, p, r)| {
         let report = run_case(&families[i], &l, &p, &r)
@@ -265,4 +270,30 @@ fn a_model_that_ignores_the_rotation_fails_objectivity() {
         "{e}"
     );
     println!("planted fault: {e}");
+}
+
+/// A counterexample shrinks to something readable: proptest's minimal case
+/// of the planted fault above (objectivity without the rotation).
+#[test]
+fn counterexamples_shrink_to_readable_cases() {
+    use proptest::test_runner::TestError;
+    let family = Unrotated(Microplanes::sphere("bazant-oh:21").unwrap());
+    let mut runner = runner();
+    let result = runner.run(&(law(), path::<6>(), rotation()), |(l, p, r)| {
+        run_case(&family, &l, &p, &r)
+            .map(|_| ())
+            .map_err(|e| TestCaseError::fail(e.to_string()))
+    });
+    let Err(TestError::Fail(reason, (l, p, r))) = result else {
+        panic!("the planted fault was not found: {result:?}")
+    };
+    println!("minimal case: {l:?}, {p:?}, {r:?}: {reason}");
+    let nonzero = p
+        .deviator
+        .iter()
+        .chain(&p.increment)
+        .filter(|&&x| x != 0)
+        .count();
+    assert!(nonzero <= 3, "{p:?}");
+    assert_ne!(r.seed, 0);
 }
