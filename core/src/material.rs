@@ -211,7 +211,9 @@ impl Material {
     pub fn moduli_in<const D: usize>(&self) -> Result<NormalTangential, MaterialError> {
         let iso = Isotropic::from_young_poisson(self.young, self.poisson).map_err(|e| match e {
             ModuliError::PoissonOutOfRange { nu } => MaterialError::Poisson { nu },
-            ModuliError::NotPositive { value, .. } => MaterialError::Young { value },
+            ModuliError::NotPositive { value, .. } | ModuliError::NotFinite { value, .. } => {
+                MaterialError::Young { value }
+            }
         })?;
         // The only refusal of the N–T split for constants of an isotropic
         // tensor is C_T < 0, i.e. ν > 1/4: name the ν given.

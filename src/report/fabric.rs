@@ -37,11 +37,17 @@ where
         projection_means::<D, M>(rule.into_iter().map(|(p, w)| (Vector::<D>::from(p), w)));
     let d = D as f64;
     // ⟨N⊗N⟩ = (1·1⊗1 + 2 I)/(D(D+2)): λ = 1/(D(D+2)), 2μ = 2/(D(D+2)).
-    let nn_exact: MandelMatrix<M> =
-        Isotropic::from_lame(1.0 / (d * (d + 2.0)), 1.0 / (d * (d + 2.0))).mandel::<D, M>();
+    let nn_exact: MandelMatrix<M> = Isotropic {
+        lambda: 1.0 / (d * (d + 2.0)),
+        mu: 1.0 / (d * (d + 2.0)),
+    }
+    .mandel::<D, M>();
     // ⟨TᵀT⟩ = (I − I_vol)/(D+2): λ = −1/(D(D+2)), 2μ = 1/(D+2).
-    let tt_exact: MandelMatrix<M> =
-        Isotropic::from_lame(-1.0 / (d * (d + 2.0)), 0.5 / (d + 2.0)).mandel::<D, M>();
+    let tt_exact: MandelMatrix<M> = Isotropic {
+        lambda: -1.0 / (d * (d + 2.0)),
+        mu: 0.5 / (d + 2.0),
+    }
+    .mandel::<D, M>();
     ((nn - nn_exact).norm() / nn_exact.norm()).max((tt - tt_exact).norm() / tt_exact.norm())
 }
 

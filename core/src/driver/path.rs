@@ -124,26 +124,45 @@ impl LoadPath {
     /// Reads a path from TOML.
     ///
     /// # Errors
-    /// [`PathError::Parse`] with the parser's message (line and column).
+    /// [`PathError::Parse`] with the parser's message (line and column);
+    /// [`PathError::NotFinite`] for a target `nan` or `inf`.
     #[cfg(feature = "io")]
     pub fn from_toml(text: &str) -> Result<Self, PathError> {
-        toml::from_str(text).map_err(|e| PathError::Parse(e.to_string()))
+        let path: Self = toml::from_str(text).map_err(|e| PathError::Parse(e.to_string()))?;
+        path.check_finite().map(|()| path)
     }
 
     /// Reads a path from JSON.
     ///
     /// # Errors
-    /// [`PathError::Parse`] with the parser's message.
+    /// [`PathError::Parse`] with the parser's message (also for a number
+    /// that overflows, `1e999`); [`PathError::NotFinite`] for a non-finite target.
     #[cfg(feature = "io")]
     pub fn from_json(text: &str) -> Result<Self, PathError> {
-        serde_json::from_str(text).map_err(|e| PathError::Parse(e.to_string()))
+        let path: Self = serde_json::from_str(text).map_err(|e| PathError::Parse(e.to_string()))?;
+        path.check_finite().map(|()| path)
     }
 
-    /// The path as TOML.
+    /// The path as TOML, which [`LoadPath::from_toml`] reads back to the same path.
+    ///
+    /// # Errors
+    /// [`PathError::NotFinite`] for a NaN or infinite target (TOML would
+    /// write `nan` or `inf`, which no run accepts).
     #[cfg(feature = "io")]
-    pub fn to_toml(&self) -> String {
-        // A LoadPath is maps of strings to finite floats: always representable.
-        toml::to_string(self).unwrap_or_default()
+    pub fn to_toml(&self) -> Result<String, PathError> {
+        self.check_finite()?;
+        toml::to_string(self).map_err(|e| PathError::Parse(e.to_string()))
+    }
+
+    /// Whether every target is finite (in any segment, under any name): a
+    /// path read from a file or written to one never holds `nan` or `inf`.
+    fn check_finite(&self) -> Result<(), PathError> {
+        for (s, seg) in self.segments.iter().enumerate() {
+            for (key, &value) in seg.strain.iter().chain(&seg.stress) {
+                finite_target(s + 1, key, value)?;
+            }
+        }
+        Ok(())
     }
 
     /// Total number of steps.
@@ -201,14 +220,7 @@ impl LoadPath {
                         v
                     }
                 };
-                if !value.is_finite() {
-                    return Err(PathError::NotFinite {
-                        segment,
-                        key: key.clone(),
-                        value,
-                    });
-                }
-                target[a] = to_mandel::<D, M>(a, value);
+                target[a] = to_mandel::<D, M>(a, finite_target(segment, key, value)?);
             }
             out.push(Resolved {
                 steps: seg.steps,
@@ -217,6 +229,19 @@ impl LoadPath {
             });
         }
         Ok(out)
+    }
+}
+
+/// `value` if it is a finite target, else [`PathError::NotFinite`].
+fn finite_target(segment: usize, key: &str, value: f64) -> Result<f64, PathError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(PathError::NotFinite {
+            segment,
+            key: key.to_string(),
+            value,
+        })
     }
 }
 
@@ -327,5 +352,34 @@ pub mod standard {
         } else {
             format!("cyclic {base} ({cycles} cycles)")
         }
+    }
+}
+
+#[cfg(all(test, feature = "io"))]
+mod tests {
+    use super::{LoadPath, PathError, standard};
+
+    /// TOML reads `nan` and `inf`, JSON `1e999`: none makes a path, and a
+    /// path holding one (the fields are public) is not written.
+    #[test]
+    fn non_finite_targets_are_neither_read_nor_written() {
+        let toml = "name = \"x\"\n[[segment]]\nsteps = 1\nstrain = { \"11\" = nan }\n";
+        assert!(matches!(
+            LoadPath::from_toml(toml),
+            Err(PathError::NotFinite { segment: 1, ref key, value }) if key == "11" && value.is_nan()
+        ));
+        let toml = "name = \"x\"\n[[segment]]\nsteps = 1\nstress = { \"22\" = -inf }\n";
+        assert!(matches!(
+            LoadPath::from_toml(toml),
+            Err(PathError::NotFinite { segment: 1, ref key, value: f64::NEG_INFINITY }) if key == "22"
+        ));
+        let json = r#"{"name": "x", "segment": [{"steps": 1, "stress": {"22": 1e999}}]}"#;
+        assert!(LoadPath::from_json(json).is_err());
+        let mut path = standard::plane_strain_uniaxial_compression(-1e-3, 4, 0);
+        path.segments[0]
+            .stress
+            .insert("22".into(), f64::NEG_INFINITY);
+        let e = path.to_toml().expect_err("inf target");
+        assert!(e.to_string().contains("\"22\" is -inf"), "{e}");
     }
 }

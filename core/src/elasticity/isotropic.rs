@@ -31,6 +31,14 @@ pub enum ModuliError {
         /// The value given.
         value: f64,
     },
+    /// A constant that must be a finite number is not (NaN or ±∞).
+    #[error("{name} = {value} is not a finite number; give a finite value")]
+    NotFinite {
+        /// Which constant.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
 }
 
 /// Isotropic elastic constants stored as the Lamé pair $(\lambda, \mu)$.
@@ -51,9 +59,23 @@ fn positive(name: &'static str, value: f64) -> Result<f64, ModuliError> {
 }
 
 impl Isotropic {
-    /// From the Lamé constants (no restriction: extraction may yield any pair).
-    pub fn from_lame(lambda: f64, mu: f64) -> Self {
-        Self { lambda, mu }
+    /// From the Lamé constants $(\lambda, \mu)$, any finite pair (extraction
+    /// may yield any pair, also one that is not positive definite).
+    ///
+    /// # Errors
+    /// [`ModuliError::NotFinite`] for a NaN or infinite constant.
+    pub fn from_lame(lambda: f64, mu: f64) -> Result<Self, ModuliError> {
+        let finite = |name, value: f64| {
+            if value.is_finite() {
+                Ok(value)
+            } else {
+                Err(ModuliError::NotFinite { name, value })
+            }
+        };
+        Ok(Self {
+            lambda: finite("λ", lambda)?,
+            mu: finite("μ", mu)?,
+        })
     }
 
     /// From Young's modulus $E > 0$ and Poisson's ratio $-1 < \nu < 1/2$:

@@ -132,10 +132,10 @@ impl NormalTangential {
     /// $\lambda = \frac{C_N - C_T}{D+2}$, $\mu = \frac{2C_N + D\,C_T}{2(D+2)}$ (eq. 41 for $D = 3$).
     pub fn to_isotropic_in<const D: usize>(&self) -> Isotropic {
         let d = D as f64;
-        Isotropic::from_lame(
-            (self.c_n - self.c_t) / (d + 2.0),
-            (2.0 * self.c_n + d * self.c_t) / (2.0 * (d + 2.0)),
-        )
+        Isotropic {
+            lambda: (self.c_n - self.c_t) / (d + 2.0),
+            mu: (2.0 * self.c_n + d * self.c_t) / (2.0 * (d + 2.0)),
+        }
     }
 
     /// Young's modulus of eq. 42 ($D = 3$), $E = \frac{C_N(2C_N + 3C_T)}{4C_N + C_T}$.
@@ -232,7 +232,10 @@ impl VolumetricDeviatoricTangential {
     pub fn to_isotropic_in<const D: usize>(&self) -> Isotropic {
         let d = D as f64;
         let mu = (2.0 * self.c_d + d * self.c_t) / (2.0 * (d + 2.0));
-        Isotropic::from_lame((self.c_v - 2.0 * mu) / d, mu)
+        Isotropic {
+            lambda: (self.c_v - 2.0 * mu) / d,
+            mu,
+        }
     }
 
     /// The isotropic constants in $D = 3$.

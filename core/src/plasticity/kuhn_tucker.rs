@@ -5,7 +5,8 @@ use super::state::State;
 use crate::tensor::mandel::{self, Dim, MandelDim, MandelVector};
 
 /// Summary of the Kuhn–Tucker conditions (eqs. 53, 64) over all directions
-/// after a step, in units of the traction scale.
+/// after a step, in units of the traction scale. A non-finite state or
+/// strain gives NaN fields, which no tolerance test passes.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct KuhnTucker {
     /// $\max_c \Phi_c$ (must be $\le$ tolerance).
@@ -34,12 +35,22 @@ where
             let s_n = law.k_n() * (e_n - state.pl_n[i] - state.opening[i]);
             let s_t = law.k_t() * (e_t - state.pl_t[i]).norm();
             let phi = law.yield_function(s_n, s_t, state.gamma[i]);
-            kt.max_phi = kt.max_phi.max(phi);
-            kt.min_dgamma = kt.min_dgamma.min(state.dgamma[i]);
-            if state.dgamma[i] > 0.0 {
-                kt.max_active_phi = kt.max_active_phi.max(phi.abs());
+            kt.max_phi = sticky(kt.max_phi, phi, f64::max);
+            kt.min_dgamma = sticky(kt.min_dgamma, state.dgamma[i], f64::min);
+            if state.dgamma[i] > 0.0 || state.dgamma[i].is_nan() {
+                kt.max_active_phi = sticky(kt.max_active_phi, phi.abs(), f64::max);
             }
         }
         kt
+    }
+}
+
+/// `f(a, b)` (`f64::max` or `f64::min`), but NaN once either is NaN: those
+/// drop a NaN, which would report a NaN state's $\Phi$ as $-\infty$, i.e. satisfied.
+fn sticky(a: f64, b: f64, f: fn(f64, f64) -> f64) -> f64 {
+    if a.is_nan() || b.is_nan() {
+        f64::NAN
+    } else {
+        f(a, b)
     }
 }

@@ -12,6 +12,7 @@
 //! | eq. 57, 67: homogenized stress | [`Model::stress`] |
 //! | eq. 58, 68: continuum tangent (factor order corrected) | [`Model::continuum_tangent`], [`FactorOrder`] |
 //! | — : algorithmic tangent of the return map | [`Model::stress_tangent`] |
+//! | — : the checked update (non-finite strain or result refused) | [`Model::try_stress`], [`Model::try_stress_tangent`], [`UpdateError`] |
 //! | Table 2: both models are one | [`Model::microplane`], [`Model::assembly_on_rule`]; stiffnesses mapped by [`crate::granular::continuum::Packing::from_microplane`] |
 //!
 //! Tension positive throughout; the paper's compression-positive normal force
@@ -22,9 +23,10 @@
 //! [`Model`] from a rule or contact groups), [`state`], the vectorised update
 //! ([`Model::stress`], [`Model::stress_tangent`], [`Model::dispatch`]),
 //! [`tangent`] (the algorithmic corrections and [`Model::continuum_tangent`]),
-//! [`kuhn_tucker`], and [`batch`] (many material points in parallel).
+//! [`checked`] (the update that refuses non-finite input), [`kuhn_tucker`], and [`batch`] (many material points in parallel).
 
 pub mod batch;
+pub mod checked;
 pub mod kernel;
 pub mod kuhn_tucker;
 pub mod law;
@@ -33,6 +35,7 @@ pub mod state;
 pub mod tangent;
 mod update;
 
+pub use checked::UpdateError;
 pub use kernel::{Branch, LocalTangent, Response};
 pub use kuhn_tucker::KuhnTucker;
 pub use law::{Flow, Law, LawError, compressive};

@@ -48,11 +48,35 @@ pub enum GeometryError {
     /// A scale or weight that must be positive and finite is not.
     #[error("{what} of direction {index} is {value}; it must be positive and finite")]
     NotPositive {
-        /// `"branch length"`, `"multiplicity"`, `"volume"` or `"weight"`.
+        /// `"branch length"`, `"multiplicity"`, `"volume"`, `"weight"` or
+        /// `"stress weight m·l/V"`.
         what: &'static str,
         /// Its position (0 for the volume).
         index: usize,
         /// The value given.
+        value: f64,
+    },
+    /// Microplane weights that do not sum to one (eq. 67 takes the mean
+    /// over the sphere).
+    #[error(
+        "the {points} weights sum to {sum}, not 1 (to {tolerance:e}, {points} times the machine epsilon); normalize them"
+    )]
+    WeightSum {
+        /// Their sum.
+        sum: f64,
+        /// The number of weights.
+        points: usize,
+        /// The tolerance $n\,\epsilon$.
+        tolerance: f64,
+    },
+    /// A direction whose elastic stiffness $a_c b_c k$ (eqs. 16, 47) overflows.
+    #[error(
+        "the elastic stiffness a·b·k of direction {index} is {value}; the lengths, volume and stiffnesses are too far apart to give a finite tensor, rescale the units"
+    )]
+    Overflow {
+        /// Its position (the number of directions for their sum).
+        index: usize,
+        /// The stiffness computed.
         value: f64,
     },
 }
@@ -124,11 +148,22 @@ where
             return Err(GeometryError::Empty);
         }
         let mut elastic = MandelMatrix::<M>::zeros();
-        for (n, &[a, b]) in list.iter().zip(&scale) {
+        for (index, (n, &[a, b])) in list.iter().zip(&scale).enumerate() {
             let p = Projections::<D, M>::new(n);
             let w = a * b;
+            for value in [w * law.k_n(), w * law.k_t()] {
+                if !value.is_finite() {
+                    return Err(GeometryError::Overflow { index, value });
+                }
+            }
             elastic.ger(w * law.k_n(), &p.normal, &p.normal, 1.0);
             elastic.gemm_tr(w * law.k_t(), &p.tangential, &p.tangential, 1.0);
+        }
+        if let Some(&value) = elastic.iter().find(|x| !x.is_finite()) {
+            return Err(GeometryError::Overflow {
+                index: list.len(),
+                value,
+            });
         }
         Ok(Self {
             law,
@@ -144,22 +179,40 @@ where
     /// summing to one (eqs. 59–67): $a_c = 1$, $b_c = D w_c$, the law's
     /// stiffnesses being the microplane moduli $(C_N, C_T)$.
     ///
+    /// The sum is checked to $n\,\epsilon$ for $n$ weights: $n$ positive
+    /// weights each rounded to double ($|\delta w_c| \le \epsilon w_c/2$) and
+    /// summed in order (error $\le (n-1)\,\epsilon/2\sum w_c$) differ from one by
+    /// less than that; every positive built-in rule and its direction set passes.
+    /// A set of directions with other weights is an assembly
+    /// ([`Model::assembly`] with unit lengths and volume, multiplicities $D w_c$,
+    /// gives the same $a_c, b_c$ bit for bit).
+    ///
     /// # Errors
-    /// [`GeometryError`] for no points, a non-unit point or a non-positive weight.
+    /// [`GeometryError`] for no points, a non-unit point, a non-positive weight,
+    /// weights not summing to one or an overflowing stiffness.
     pub fn microplane(
         points: impl IntoIterator<Item = (Vector<D>, f64)>,
         law: Law,
     ) -> Result<Self, GeometryError> {
-        Self::build(
+        let mut sum = 0.0;
+        let model = Self::build(
             law,
             points.into_iter().enumerate().map(|(i, (n, w))| {
-                Ok((
-                    unit(i, &n.into())?,
-                    1.0,
-                    D as f64 * positive("weight", i, w)?,
-                ))
+                let n = unit(i, &n.into())?;
+                let w = positive("weight", i, w)?;
+                sum += w;
+                Ok((n, 1.0, D as f64 * w))
             }),
-        )
+        )?;
+        let tolerance = model.len() as f64 * f64::EPSILON;
+        if (sum - 1.0).abs() > tolerance {
+            return Err(GeometryError::WeightSum {
+                sum,
+                points: model.len(),
+                tolerance,
+            });
+        }
+        Ok(model)
     }
 
     /// [`Model::microplane`] on the points of `rule`; pass `rule.directions()`
@@ -176,8 +229,9 @@ where
     /// stiffnesses being the contact stiffnesses $(k_N, k_T)$.
     ///
     /// # Errors
-    /// [`GeometryError`] for no contacts, a non-unit normal or a non-positive length,
-    /// multiplicity or volume.
+    /// [`GeometryError`] for no contacts, a non-unit normal, a non-positive length,
+    /// multiplicity or volume, a stress weight $m_c\lVert\mathbf l^c\rVert/V$ or a
+    /// stiffness that overflows.
     pub fn assembly(
         contacts: &[ContactGroup<D>],
         volume: f64,
@@ -189,7 +243,8 @@ where
             contacts.iter().enumerate().map(|(i, c)| {
                 let l = positive("branch length", i, c.length)?;
                 let m = positive("multiplicity", i, c.multiplicity)?;
-                Ok((unit(i, &c.normal)?, l, m * l / v))
+                let b = positive("stress weight m·l/V", i, m * l / v)?;
+                Ok((unit(i, &c.normal)?, l, b))
             }),
         )
     }

@@ -58,7 +58,12 @@ impl<const D: usize> State<D> {
     /// Fractions of directions (by count) that slid ([`Branch::Sliding`]) and
     /// that are open ([`State::is_open`], $g > 0$) after the last step. A
     /// direction that reached the apex exactly ($g = 0$) counts as neither.
+    /// A state that is not finite ([`State::is_finite`]; a non-finite strain
+    /// given to the unchecked update) has no fractions: both are NaN.
     pub fn fractions(&self) -> (f64, f64) {
+        if !self.is_finite() {
+            return (f64::NAN, f64::NAN);
+        }
         let n = self.len().max(1) as f64;
         let sliding = self
             .branch
@@ -83,5 +88,17 @@ mod tests {
         s.opening = vec![0.0, 2e-7, 0.0, 0.0];
         assert!(!s.is_open(0) && s.is_open(1) && !s.is_open(2) && !s.is_open(3));
         assert_eq!(s.fractions(), (0.25, 0.25));
+    }
+
+    /// A NaN state (what the unchecked update writes for a NaN strain) is
+    /// neither open nor closed: its fractions are NaN, not "100 % open".
+    #[test]
+    fn a_nan_state_has_no_fractions() {
+        let mut s = State::<3>::new(2);
+        s.branch = vec![Branch::Open, Branch::Open];
+        s.opening = vec![f64::INFINITY, 1.0];
+        s.pl_n = vec![f64::NAN, 0.0];
+        let (sliding, open) = s.fractions();
+        assert!(sliding.is_nan() && open.is_nan(), "{sliding} {open}");
     }
 }

@@ -133,7 +133,9 @@ where
 
     /// The stress and the algorithmic (consistent) tangent
     /// $\partial\boldsymbol\sigma_{n+1}/\partial\boldsymbol\varepsilon_{n+1}$ of the step,
-    /// written into `tangent`.
+    /// written into `tangent`. A stress that is not finite (a non-finite or
+    /// overflowing strain; [`Model::try_stress_tangent`] refuses those) comes
+    /// with an all-NaN tangent, never a finite one.
     ///
     /// # Panics
     /// As [`Model::stress`].
@@ -144,13 +146,17 @@ where
         to: &mut State<D>,
         tangent: &mut MandelMatrix<M>,
     ) -> MandelVector<M> {
-        self.arch.dispatch(Update::<D, M, true> {
+        let s = self.arch.dispatch(Update::<D, M, true> {
             model: self,
             from,
             eps,
             to,
-            tangent: Some(tangent),
-        })
+            tangent: Some(&mut *tangent),
+        });
+        if !s.iter().all(|x| x.is_finite()) {
+            tangent.fill(f64::NAN);
+        }
+        s
     }
 
     #[inline(always)]

@@ -149,7 +149,7 @@ stress = { "22" = 0.0, "12" = 0.0 }
     let p = LoadPath::from_toml(text).unwrap();
     let std = standard::plane_strain_uniaxial_compression(-1e-3, 4, 0);
     assert_eq!(p, std);
-    assert_eq!(LoadPath::from_toml(&std.to_toml()).unwrap(), std);
+    assert_eq!(LoadPath::from_toml(&std.to_toml().unwrap()).unwrap(), std);
     let json = serde_json::to_string(&std).unwrap();
     assert_eq!(LoadPath::from_json(&json).unwrap(), std);
 }

@@ -107,7 +107,7 @@ where
         &flat2(&e),
         abs_e.max(),
     )?;
-    let iso = Isotropic::from_lame(lame.0, lame.1);
+    let iso = Isotropic::from_lame(lame.0, lame.1).expect("finite Lamé pair");
     let c_full = iso.tensor::<D>() + nn * 3.0 + tt * 0.7;
     let c_abs = Tensor4::<D>::from_fn(|i, j, k, l| c_full.0[i][j][k][l].abs());
     let c_m = mandel::from_tensor4::<D, M>(&c_full);

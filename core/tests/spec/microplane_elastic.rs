@@ -146,7 +146,8 @@ fn out_of_range_poisson_ratio_points_to_the_vdt_split() {
         let c = Vdt::from_young_poisson(1.0, nu, 1.0).expect("in range");
         assert!(c.c_v > 0.0 && c.c_d > 0.0 && c.c_t > 0.0, "ν = {nu}: {c:?}");
     }
-    let err = Vdt::from_isotropic(&Isotropic::from_lame(1.0, -0.1), 1.0).expect_err("μ < 0");
+    let err = Vdt::from_isotropic(&Isotropic::from_lame(1.0, -0.1).expect("finite"), 1.0)
+        .expect_err("μ < 0");
     assert!(
         matches!(err, SplitError::PoissonOutsideVdt { lambda, mu, .. } if lambda == 1.0 && mu == -0.1),
         "{err:?}"

@@ -472,9 +472,18 @@ fn vector_dispatch_changes_no_bit() {
             (0.0, 800.0),
         ] {
             for n in 20..24 {
-                // The first n points of a 55-direction rule: any positive weights do.
-                let points = points3("lebedev:17").into_iter().take(n);
-                let model = Model::microplane(points, law(flow, y, h)).unwrap();
+                // The first n points of a 55-direction rule: any positive weights do
+                // (not summing to one, an assembly with a = 1, b = 3w as a microplane's).
+                let points: Vec<ContactGroup<3>> = points3("lebedev:17")
+                    .into_iter()
+                    .take(n)
+                    .map(|(p, w)| ContactGroup {
+                        normal: p.into(),
+                        length: 1.0,
+                        multiplicity: 3.0 * w,
+                    })
+                    .collect();
+                let model = Model::assembly(&points, 1.0, law(flow, y, h)).unwrap();
                 let s = same_bits(&model, &path3);
                 seen.iter_mut().zip(s).for_each(|(x, y)| *x += y);
             }

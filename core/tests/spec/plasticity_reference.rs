@@ -16,7 +16,7 @@
 //! they agree to a few ulp of that scale; 1e-14 relative leaves a factor ~45.
 
 use mohr_core::driver::{Options, drive, standard};
-use mohr_core::plasticity::{Flow, Law, Model};
+use mohr_core::plasticity::{ContactGroup, Flow, Law, Model};
 use mohr_core::tensor::mandel::{self, MandelVector};
 use mohr_core::tensor::tensor2::{dyad, sym};
 use mohr_core::{Material, Tensor2, Vector};
@@ -78,8 +78,14 @@ fn one_plane_matches_the_paper_formulas_on_every_branch() {
                     Flow::NonAssociated
                 },
             );
-            // one direction with weight 1/D, so that b = D·w = 1 (eq. 67)
-            let model = Model::<3, 6>::microplane([(n, 1.0 / 3.0)], law).expect("one plane");
+            // one direction with a = b = 1 (eq. 67 with D·w = 1; one plane's
+            // weight does not sum to one, so it is built as an assembly)
+            let plane = ContactGroup {
+                normal: n.into(),
+                length: 1.0,
+                multiplicity: 1.0,
+            };
+            let model = Model::<3, 6>::assembly(&[plane], 1.0, law).expect("one plane");
             let mut branches = [0usize; 3];
             for _ in 0..4000 {
                 let en = rnd() * 1e-3;

@@ -1,0 +1,335 @@
+//! The checked update: [`Model::try_stress`] and [`Model::try_stress_tangent`]
+//! refuse a strain that is not finite, and a step whose stress, state or
+//! tangent is not (a strain so large that the result overflows), without
+//! taking the step. They wrap the unchecked hot path ([`Model::stress`],
+//! [`Model::stress_tangent`]), whose results they return bit for bit.
+//!
+//! The contract of the library boundary: every constructor of a [`Model`]
+//! refuses non-finite or overflowing data ([`super::GeometryError`]), and
+//! the checked update refuses what the constructors cannot see, the strain.
+//! The unchecked update stays for callers that guarantee finite strains; the
+//! cost of the check is measured in `core/benches/material_point.rs`
+//! (`stress-checked`).
+
+use super::model::Model;
+use super::state::State;
+use crate::tensor::mandel::{Dim, MandelDim, MandelMatrix, MandelVector};
+use thiserror::Error;
+
+/// A step the checked update refuses; the state updated into is reset to the
+/// committed one.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum UpdateError {
+    /// A strain component that is NaN or infinite.
+    #[error("strain component {component} (Mandel) is {value}; give a finite strain")]
+    NonFiniteStrain {
+        /// Its Mandel index.
+        component: usize,
+        /// The value given.
+        value: f64,
+    },
+    /// A finite strain whose stress, state or tangent is not finite.
+    #[error(
+        "the step to a strain of magnitude {max_abs:e} overflows: its {what} is not finite; \
+         give a strain small enough that the stiffness times the strain is a finite number"
+    )]
+    Overflow {
+        /// The largest $|\varepsilon_a|$ of the strain given.
+        max_abs: f64,
+        /// `"stress"`, `"state"` or `"tangent"`.
+        what: &'static str,
+    },
+}
+
+fn all_finite<'a>(v: impl IntoIterator<Item = &'a f64>) -> bool {
+    v.into_iter().all(|x| x.is_finite())
+}
+
+impl<const D: usize> State<D> {
+    /// Whether every internal variable is a finite number (a state reached
+    /// by finite steps from [`State::new`] always is).
+    pub fn is_finite(&self) -> bool {
+        all_finite(&self.pl_n)
+            && all_finite(self.pl_t.iter().flat_map(|t| t.iter()))
+            && all_finite(&self.gamma)
+            && all_finite(&self.dgamma)
+            && all_finite(&self.opening)
+    }
+}
+
+impl<const D: usize, const M: usize> Model<D, M>
+where
+    Dim<D>: MandelDim<M>,
+{
+    /// [`Model::stress`] for a strain from outside: the same stress (eqs. 57,
+    /// 67) bit for bit, or an error if `eps` or the result is not finite.
+    ///
+    /// # Errors
+    /// [`UpdateError`]; `to` is then a copy of `from` (the step is not taken).
+    ///
+    /// # Panics
+    /// As [`Model::stress`].
+    pub fn try_stress(
+        &self,
+        from: &State<D>,
+        eps: &MandelVector<M>,
+        to: &mut State<D>,
+    ) -> Result<MandelVector<M>, UpdateError> {
+        let max_abs = finite_strain(eps).inspect_err(|_| to.clone_from(from))?;
+        let s = self.stress(from, eps, to);
+        refuse(from, to, max_abs, &s).map(|()| s)
+    }
+
+    /// [`Model::stress_tangent`] for a strain from outside: the same stress
+    /// and algorithmic tangent bit for bit, or an error if `eps`, the stress,
+    /// the state or the tangent is not finite.
+    ///
+    /// # Errors
+    /// [`UpdateError`]; `to` is then a copy of `from` and `tangent` is NaN.
+    ///
+    /// # Panics
+    /// As [`Model::stress`].
+    pub fn try_stress_tangent(
+        &self,
+        from: &State<D>,
+        eps: &MandelVector<M>,
+        to: &mut State<D>,
+        tangent: &mut MandelMatrix<M>,
+    ) -> Result<MandelVector<M>, UpdateError> {
+        let max_abs = finite_strain(eps).inspect_err(|_| {
+            to.clone_from(from);
+            tangent.fill(f64::NAN);
+        })?;
+        let s = self.stress_tangent(from, eps, to, tangent);
+        let ok = refuse(from, to, max_abs, &s).and_then(|()| {
+            if all_finite(tangent.iter()) {
+                Ok(())
+            } else {
+                to.clone_from(from);
+                Err(UpdateError::Overflow {
+                    max_abs,
+                    what: "tangent",
+                })
+            }
+        });
+        ok.map(|()| s).inspect_err(|_| tangent.fill(f64::NAN))
+    }
+}
+
+/// The largest $|\varepsilon_a|$, or the first non-finite component.
+fn finite_strain<const M: usize>(eps: &MandelVector<M>) -> Result<f64, UpdateError> {
+    let mut max_abs = 0.0_f64;
+    for (component, &value) in eps.iter().enumerate() {
+        if !value.is_finite() {
+            return Err(UpdateError::NonFiniteStrain { component, value });
+        }
+        max_abs = max_abs.max(value.abs());
+    }
+    Ok(max_abs)
+}
+
+/// `Ok` if the stress and the new state are finite; else resets `to` to `from`.
+fn refuse<const D: usize, const M: usize>(
+    from: &State<D>,
+    to: &mut State<D>,
+    max_abs: f64,
+    stress: &MandelVector<M>,
+) -> Result<(), UpdateError> {
+    let what = if !all_finite(stress.iter()) {
+        "stress"
+    } else if !to.is_finite() {
+        "state"
+    } else {
+        return Ok(());
+    };
+    to.clone_from(from);
+    Err(UpdateError::Overflow { max_abs, what })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::UpdateError;
+    use crate::plasticity::{ContactGroup, Flow, GeometryError, Law, Model, Model3};
+    use crate::tensor::mandel::{MandelMatrix, MandelVector};
+    use crate::tensor::tensor2::Vector;
+    use mohr_quadrature::registry::{circle_rules, sphere_rules};
+
+    fn law() -> Law {
+        Law::coulomb(5.0e4, 2.0e4, 30.0, Flow::NonAssociated).expect("law")
+    }
+
+    fn model() -> Model3 {
+        let rule = mohr_quadrature::sphere("bazant-oh:21").expect("rule");
+        Model::microplane_on_rule(rule.directions().expect("antipodal"), law()).expect("model")
+    }
+
+    /// A state with sliding and open directions: ten steps along one strain direction.
+    fn mixed(m: &Model3) -> crate::plasticity::State3 {
+        let step = MandelVector::<6>::from([-1.0, 0.35, 0.1, 0.3, -0.2, 0.5]) * 1e-4;
+        (1..=10).fold(m.initial_state(), |from, k| {
+            let mut to = m.initial_state();
+            m.try_stress(&from, &(step * k as f64), &mut to)
+                .expect("finite step");
+            to
+        })
+    }
+
+    /// NaN, ±∞ and strains whose stress overflows (±1e300) are refused, the
+    /// state updated into is the committed one, the tangent NaN; the
+    /// unchecked update wrote NaN into the state there.
+    #[test]
+    fn non_finite_and_overflowing_strains_are_refused_without_a_step() {
+        let m = model();
+        let from = mixed(&m);
+        for (x, overflow) in [
+            (f64::NAN, false),
+            (f64::INFINITY, false),
+            (f64::NEG_INFINITY, false),
+            (1e300, true),
+            (-1e300, true),
+        ] {
+            let mut eps = MandelVector::<6>::from([1e-4, 0.0, 0.0, 0.0, 0.0, 0.0]);
+            eps[3] = x;
+            let mut to = m.initial_state();
+            let e = m.try_stress(&from, &eps, &mut to).expect_err("refused");
+            assert_eq!(to, from, "{x}: the step is not taken");
+            if overflow {
+                assert!(
+                    matches!(e, UpdateError::Overflow { max_abs, .. } if max_abs == x.abs()),
+                    "{e}"
+                );
+            } else {
+                assert!(
+                    matches!(e, UpdateError::NonFiniteStrain { component: 3, .. }),
+                    "{e}"
+                );
+            }
+            let mut c = MandelMatrix::<6>::identity();
+            let mut to = m.initial_state();
+            assert!(m.try_stress_tangent(&from, &eps, &mut to, &mut c).is_err());
+            assert_eq!(to, from);
+            assert!(c.iter().all(|v| v.is_nan()), "{x}: tangent {c}");
+            // The unchecked path: a non-finite stress never comes with a finite tangent.
+            let s = m.stress_tangent(&from, &eps, &mut to, &mut c);
+            assert!(!s.iter().all(|v| v.is_finite()), "{x}: {s}");
+            assert!(c.iter().all(|v| v.is_nan()), "{x}: tangent {c}");
+            // …nor is the state it wrote called open, nor its Kuhn–Tucker check satisfied.
+            let (sliding, open) = to.fractions();
+            assert!(sliding.is_nan() && open.is_nan(), "{x}: {sliding} {open}");
+            let kt = m.kuhn_tucker(&to, &eps);
+            assert!(
+                kt.max_phi.is_nan() || kt.max_phi > 1e-8,
+                "{x}: max_phi = {}",
+                kt.max_phi
+            );
+        }
+    }
+
+    /// For finite strains the checked update returns the unchecked one's
+    /// stress, state and tangent bit for bit.
+    #[test]
+    fn finite_strains_give_the_unchecked_bits() {
+        let m = model();
+        let from = mixed(&m);
+        let eps = MandelVector::<6>::from([-1.0, 0.35, 0.1, 0.3, -0.2, 0.5]) * 1.1e-3;
+        let (mut a, mut b) = (m.initial_state(), m.initial_state());
+        let (mut ca, mut cb) = (MandelMatrix::<6>::zeros(), MandelMatrix::<6>::zeros());
+        let sa = m.stress_tangent(&from, &eps, &mut a, &mut ca);
+        let sb = m
+            .try_stress_tangent(&from, &eps, &mut b, &mut cb)
+            .expect("finite");
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(sa.as_slice()), bits(sb.as_slice()));
+        assert_eq!(bits(ca.as_slice()), bits(cb.as_slice()));
+        assert_eq!(a, b);
+        assert_eq!(
+            bits(m.stress(&from, &eps, &mut a).as_slice()),
+            bits(
+                m.try_stress(&from, &eps, &mut b)
+                    .expect("finite")
+                    .as_slice()
+            )
+        );
+        assert!(a.is_finite() && a.fractions().0 > 0.0);
+    }
+
+    /// A length of 1e300 in a volume of 1e-300 gave a model with a NaN
+    /// elastic tensor; the weight or the stiffness that overflows is refused.
+    #[test]
+    fn overflowing_assemblies_are_refused() {
+        let group = |length| ContactGroup {
+            normal: [1.0, 0.0, 0.0],
+            length,
+            multiplicity: 1.0,
+        };
+        let e = Model::<3, 6>::assembly(&[group(1e300)], 1e-300, law()).expect_err("inf b");
+        assert!(
+            matches!(
+                e,
+                GeometryError::NotPositive {
+                    index: 0,
+                    value: f64::INFINITY,
+                    ..
+                }
+            ),
+            "{e}"
+        );
+        let e = Model::<3, 6>::assembly(&[group(1e155)], 1.0, law()).expect_err("inf a·b·k");
+        assert!(matches!(e, GeometryError::Overflow { index: 0, .. }), "{e}");
+        // Each a·b·k_N = 1e307 is finite, their sum is not.
+        let big = [group(1e151); 20];
+        Model::<3, 6>::assembly(&big[..1], 0.5, law()).expect("one is finite");
+        let e = Model::<3, 6>::assembly(&big, 0.5, law()).expect_err("inf sum");
+        assert!(
+            matches!(e, GeometryError::Overflow { index: 20, .. }),
+            "{e}"
+        );
+    }
+
+    /// Weights must sum to one to n·ε: every positive built-in rule and its
+    /// direction set passes (the worst at 0.11 n·ε); half a rule, a single
+    /// plane of weight 1/3, and the published icosahedral weights (their sum
+    /// is 1 + 1.6e-12, from the printed digits) do not.
+    #[test]
+    fn microplane_weights_sum_to_one() {
+        let published = "icosahedral:61:as_published";
+        let rule = mohr_quadrature::sphere(published).expect("rule");
+        let e = Model::<3, 6>::microplane_on_rule(&rule, law()).expect_err(published);
+        assert!(
+            matches!(e, GeometryError::WeightSum { points: 122, .. }),
+            "{e}"
+        );
+        let rules = sphere_rules().iter().filter(|r| r.meta().name != published);
+        for r in rules.filter(|r| r.is_positive()) {
+            let pts = |r: &mohr_quadrature::Rule<3>| {
+                r.iter()
+                    .map(|(n, w)| (Vector::<3>::from(*n), w))
+                    .collect::<Vec<_>>()
+            };
+            let built = Model::<3, 6>::microplane(pts(r), law());
+            assert!(built.is_ok(), "{}: {built:?}", r.meta().name);
+            if let Ok(d) = r.directions() {
+                let built = Model::<3, 6>::microplane(pts(d), law());
+                assert!(built.is_ok(), "{}: {built:?}", d.meta().name);
+            }
+        }
+        for r in circle_rules().iter().filter(|r| r.is_positive()) {
+            let pts = r.iter().map(|(n, w)| (Vector::<2>::from(*n), w));
+            let built = Model::<2, 3>::microplane(pts, law());
+            assert!(built.is_ok(), "{}: {built:?}", r.meta().name);
+        }
+        for n in [1, 10, 1000, 100_000] {
+            let r = mohr_quadrature::Rule::<3>::monte_carlo(n, 7).expect("rule");
+            Model::<3, 6>::microplane_on_rule(&r, law()).expect("Monte Carlo");
+        }
+        let r = mohr_quadrature::sphere("lebedev:17").expect("rule");
+        let half = r
+            .iter()
+            .take(r.len() / 2)
+            .map(|(n, w)| (Vector::<3>::from(*n), w));
+        let e = Model::<3, 6>::microplane(half, law()).expect_err("half the weight");
+        assert!(matches!(e, GeometryError::WeightSum { .. }), "{e}");
+        let one = [(Vector::<3>::from([0.0, 0.0, 1.0]), 1.0 / 3.0)];
+        assert!(Model::<3, 6>::microplane(one, law()).is_err());
+    }
+}
