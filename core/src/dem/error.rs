@@ -81,6 +81,15 @@ pub enum Problem {
     /// The CSV layer failed (e.g. an unterminated quote).
     #[error("malformed CSV: {0}; check the quoting and the delimiter (a comma)")]
     Csv(String),
+    /// A line longer than any contact or position row (an endless input
+    /// without newlines, a binary file).
+    #[error(
+        "the line is longer than {max} bytes without a newline; this is not a CSV of contacts (a binary file or an endless stream?)"
+    )]
+    LineTooLong {
+        /// The cap, in bytes.
+        max: usize,
+    },
     /// A required column is missing from the header.
     #[error(
         "no column `{missing}` in the header ({present}); {why}: add the column or fix its name"
@@ -133,6 +142,27 @@ pub enum Problem {
         found: usize,
         /// Fields in the header.
         expected: usize,
+    },
+    /// A contact of a particle with itself (`id1 = id2`).
+    #[error(
+        "contact of particle {id} with itself (id1 = id2); a contact joins two particles: fix or remove the row"
+    )]
+    SelfContact {
+        /// The id.
+        id: u64,
+    },
+    /// The same contact twice: the same pair of ids with the same branch
+    /// vector (its force would count twice in the stress).
+    #[error(
+        "contact {id1}–{id2} with this branch vector is already on line {first}; a contact written twice counts twice in the stress (eq. 12): remove one"
+    )]
+    DuplicateContact {
+        /// The ids as written on this line.
+        id1: u64,
+        /// The second id.
+        id2: u64,
+        /// The line of its first occurrence.
+        first: u64,
     },
     /// A file without data rows.
     #[error("the file has a header but no rows; give at least one contact")]

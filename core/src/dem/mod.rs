@@ -42,7 +42,11 @@
 //! (number and name) of the offending field, the value, and the fix
 //! ([`DemError`]): a missing column, a non-numeric, NaN or infinite field, a
 //! row with the wrong number of fields, a zero-length branch vector, $V \le 0$,
-//! an unknown particle id, a degenerate cell. No row is skipped.
+//! an unknown particle id, a degenerate cell, a line longer than 1 MiB (an
+//! endless input without newlines), a contact of a particle with itself
+//! (`id1 = id2`), the same contact twice (same pair of ids, same branch
+//! vector: refused rather than warned, since its force would count twice).
+//! No row is skipped.
 //!
 //! ```
 //! use mohr_core::dem::{parse, DemAssembly, Source, Volume};
@@ -57,6 +61,7 @@
 
 mod error;
 mod header;
+mod limit;
 mod periodic;
 mod row;
 
@@ -140,6 +145,14 @@ impl DemData {
 }
 
 pub(crate) fn csv_error(file: &str, e: &csv::Error) -> DemError {
+    if let Some(limit::LineTooLong { line }) = limit::line_too_long(e) {
+        return DemError::new(
+            Location::line(file, line),
+            Problem::LineTooLong {
+                max: limit::MAX_LINE,
+            },
+        );
+    }
     let location = match e.position() {
         Some(p) => Location::line(file, p.line()),
         None => Location::file(file),
@@ -147,9 +160,11 @@ pub(crate) fn csv_error(file: &str, e: &csv::Error) -> DemError {
     DemError::new(location, Problem::Csv(e.to_string()))
 }
 
-fn csv_reader<R: Read>(reader: R) -> csv::Reader<R> {
+fn csv_reader<R: Read>(reader: R) -> csv::Reader<limit::LineCap<R>> {
     // Fields are trimmed where they are parsed (`Row`), cheaper than csv's Trim::All.
-    csv::ReaderBuilder::new().flexible(true).from_reader(reader)
+    csv::ReaderBuilder::new()
+        .flexible(true)
+        .from_reader(limit::LineCap::new(reader))
 }
 
 /// Reads the contact file `contacts` (and the positions file, if any) into an assembly.
@@ -238,6 +253,7 @@ fn build<const D: usize, R: Read, P: Read>(
         None => None,
     };
     let mut contacts = Vec::new();
+    let mut seen = std::collections::HashMap::<([u64; 2], [u64; D]), u64>::new();
     let (mut r_sum, mut r_min, mut r_max) = (0.0, f64::INFINITY, 0.0_f64);
     let mut rec = csv::ByteRecord::new();
     while reader
@@ -251,12 +267,22 @@ fn build<const D: usize, R: Read, P: Read>(
             line: rec.position().map_or(0, csv::Position::line),
         };
         row.check_len()?;
-        contacts.push(contact::<D>(
-            &row,
-            layout,
-            positions.as_ref(),
-            cell.as_ref(),
-        )?);
+        let c = contact::<D>(&row, layout, positions.as_ref(), cell.as_ref())?;
+        if let Some([a, b]) = c.ids() {
+            // The pair in one order, the branch vector pointing from the first.
+            let (pair, sign) = if a < b { ([a, b], 1.0) } else { ([b, a], -1.0) };
+            let branch: [u64; D] = std::array::from_fn(|i| (sign * c.branch()[i] + 0.0).to_bits());
+            if let Some(&first) = seen.get(&(pair, branch)) {
+                let problem = Problem::DuplicateContact {
+                    id1: a,
+                    id2: b,
+                    first,
+                };
+                return Err(DemError::new(Location::line(file, row.line), problem));
+            }
+            seen.insert((pair, branch), row.line);
+        }
+        contacts.push(c);
         if let Some([i, j]) = layout.radii {
             for k in [i, j] {
                 let r = row.number(k)?;
@@ -301,6 +327,14 @@ fn contact<const D: usize>(
         Some([i, j]) => Some(([i, j], [row.id(i)?, row.id(j)?])),
         None => None,
     };
+    if let Some((cols, [a, b])) = ids
+        && a == b
+    {
+        return Err(DemError::new(
+            row.at(cols[1]),
+            Problem::SelfContact { id: a },
+        ));
+    }
     let (l, l_col) = match (layout.branch, positions, cell, ids) {
         (Some(idx), ..) => (row.vector::<D>(&idx)?, idx[0]),
         (None, Some(p), Some(cell), Some((cols, ids))) => {

@@ -26,11 +26,14 @@ struct Sidecar {
 
 impl CellVectors {
     /// Parses the JSON sidecar `{"cell": [[h1x, h1y, h1z], [h2x, …], [h3x, …]]}`
-    /// (two vectors of two components in 2-D); `source` names it in messages.
+    /// (two vectors of two components in 2-D), with or without a leading
+    /// byte-order mark; `source` names it in messages.
     ///
     /// # Errors
     /// [`Problem::Json`] with the line and column of the JSON error.
     pub fn from_json(text: &str, source: &str) -> Result<Self, DemError> {
+        // A byte-order mark is accepted, as in the CSV files.
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let sidecar: Sidecar = serde_json::from_str(text).map_err(|e| {
             let message = e.to_string();
             let message = match message.rfind(" at line ") {

@@ -474,7 +474,11 @@ fn positions_errors_name_their_file() {
     assert_names(&m, &["c.csv", "needs the periodic cell"]);
     let m = run(contacts, "id,x\n0,0\n", &cell).expect_err("no y");
     assert_names(&m, &["p.csv, line 1", "`y`"]);
+    // A self contact is refused as such (it was refused as a zero-length
+    // branch); two particles at one position still give a zero-length branch.
     let m = run("id1,id2\n0,0\n", positions, &cell).expect_err("self contact");
+    assert_names(&m, &["c.csv, line 2, column 2 (id2)", "with itself"]);
+    let m = run("id1,id2\n0,1\n", "id,x,y\n0,0,0\n1,0,0\n", &cell).expect_err("same place");
     assert_names(&m, &["c.csv, line 2, column 2 (id2)", "length 0"]);
 }
 
@@ -515,4 +519,80 @@ fn the_reader_dispatches_on_dimension_and_keeps_every_row() {
     assert_eq!(a.contacts().len(), 2);
     assert_eq!(a.contacts()[1].branch(), &Vector::<3>::new(0.0, 2.0, 0.0));
     assert_eq!(a.stress().expect("f").sym[(1, 1)], -1.0);
+}
+
+/// An endless input without newlines (zero bytes) aborted on a 2 GiB
+/// allocation; it is refused once a line exceeds the cap, naming the line.
+#[test]
+fn an_endless_line_is_refused_with_its_number() {
+    use std::io::Read as _;
+    for (head, line) in [("", 1), ("lx,ly,fx,fy\n1,0,2,0\n", 3)] {
+        let endless = head.as_bytes().chain(std::io::repeat(0).take(8 << 20));
+        let e = dem::parse(
+            Source::new("zeros.csv", endless),
+            None::<Source<&[u8]>>,
+            &volume(1.0),
+        )
+        .expect_err("no newline in 8 MiB");
+        assert!(
+            matches!(e.problem(), Problem::LineTooLong { max: 1_048_576 }),
+            "{e}"
+        );
+        assert_names(
+            &e.to_string(),
+            &[&format!("zeros.csv, line {line}"), "1048576 bytes"],
+        );
+    }
+}
+
+/// A cell sidecar with a byte-order mark is read like one without (the CSV
+/// files already accepted one).
+#[test]
+fn a_cell_json_with_a_byte_order_mark_is_read() {
+    let json = "{\"cell\": [[4, 0], [0, 4]]}";
+    let plain = CellVectors::from_json(json, "cell.json").expect("plain");
+    let bom = CellVectors::from_json(&format!("\u{feff}{json}"), "cell.json").expect("BOM");
+    assert_eq!(plain.vectors, bom.vectors);
+}
+
+/// A contact of a particle with itself, and the same contact twice (same
+/// pair in either order, same branch vector), are refused naming the line;
+/// two contacts of one pair across different periodic images are not.
+#[test]
+fn self_contacts_and_repeated_contacts_are_refused() {
+    let head = "id1,id2,lx,ly,fx,fy\n";
+    let (msg, e) = error(
+        "c.csv",
+        &format!("{head}1,2,1,0,1,0\n3,3,0,1,0,1\n"),
+        &volume(1.0),
+    );
+    assert!(
+        matches!(e.problem(), Problem::SelfContact { id: 3 }),
+        "{msg}"
+    );
+    assert_names(&msg, &["c.csv, line 3", "id1 = id2"]);
+    let (msg, e) = error(
+        "c.csv",
+        &format!("{head}1,2,1,0,1,0\n2,3,0,1,0,1\n2,1,-1,0,-1,0\n"),
+        &volume(1.0),
+    );
+    assert!(
+        matches!(
+            e.problem(),
+            Problem::DuplicateContact {
+                id1: 2,
+                id2: 1,
+                first: 2
+            }
+        ),
+        "{msg}"
+    );
+    assert_names(&msg, &["c.csv, line 4", "line 2"]);
+    let images = format!("{head}1,2,1,0,1,0\n1,2,-1,0,1,0\n");
+    dem::parse(
+        Source::new("c.csv", images.as_bytes()),
+        None::<Source<&[u8]>>,
+        &volume(1.0),
+    )
+    .expect("one pair, two images");
 }
