@@ -26,6 +26,11 @@
 //! (`tests/certification/degree.rs`, run with `--nocapture`) prints both
 //! figures for every rule.
 //!
+//! On the circle the rounding of $e_l$ grows with $l$ (the mode is a power
+//! of the point, [`CIRCLE_GROWTH`]), so there the threshold is
+//! $\max(\varepsilon_{exact}, 4l\epsilon)$ ([`Certificate::exact_at`]); a real
+//! quadrature error ($\approx\sqrt2$ at $l = N$ for `circle:N`) stays far above it.
+//!
 //! A direction set (`…:directions`, the antipodal half with doubled weights)
 //! integrates even integrands only: its odd $e_l$ do not count, and the first
 //! degree checked above $p$ is the next even one.
@@ -68,7 +73,21 @@ pub struct Certificate {
     /// A direction set (`…:directions`) integrates even integrands only: odd
     /// $l$ do not count.
     pub even_only: bool,
+    /// Growth of the exactness threshold with the degree, $e_l \le
+    /// \max(\varepsilon_{exact}, g\,l)$ ([`Certificate::exact_at`]): 0 on the
+    /// sphere, [`CIRCLE_GROWTH`] on the circle.
+    pub growth: f64,
 }
+
+/// The growth of the rounding of $e_l$ on the circle with $l$: the Fourier
+/// mode is $(x_c + iy_c)^l$ by binary powering, and a point rounded to
+/// $|\delta\mathbf n_c| \le \epsilon$ ($\epsilon$ = `f64::EPSILON`) and
+/// raised to the power $l$, with $2\lceil\log_2 l\rceil$ rounded products on the
+/// way, is off by at most $2l\epsilon$ in each of its real and imaginary
+/// parts; with weights summing to one and the factor $\sqrt2$ of $e_l$, an
+/// exact rule has $e_l \le 4l\epsilon$. `circle:410` has $e_{378} = 1.07\cdot10^{-14}$,
+/// above the fixed [`EXACT`] and far below $4\cdot378\,\epsilon = 3.4\cdot10^{-13}$.
+pub const CIRCLE_GROWTH: f64 = 4.0 * f64::EPSILON;
 
 /// Why the errors do not confirm a claimed degree.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -90,16 +109,18 @@ pub enum CertificateError {
         computed: usize,
     },
     /// A degree within the claim is not integrated exactly: over-claimed.
-    #[error("`{name}`: e_{l} = {error:.3e} > {EXACT:e} (degree {claimed} claimed)")]
+    #[error("`{name}`: e_{l} = {error:.3e} > {tolerance:.3e} (degree {claimed} claimed)")]
     NotExact {
         /// The rule's name.
         name: String,
         /// The claimed degree.
         claimed: u32,
-        /// The first degree with $e_l >$ [`EXACT`].
+        /// The first degree with $e_l >$ [`Certificate::exact_at`].
         l: usize,
         /// Its error.
         error: f64,
+        /// The threshold it exceeds, [`Certificate::exact_at`] `(l)`.
+        tolerance: f64,
     },
     /// The first degree above the claim is integrated nearly exactly: under-claimed.
     #[error("`{name}`: e_{l} = {error:.3e} <= {INEXACT:e}: degree {claimed} is under-claimed")]
@@ -131,7 +152,14 @@ impl Certificate {
             claimed: meta.degree,
             errors,
             even_only: meta.name.contains(":directions"),
+            growth: 0.0,
         }
+    }
+
+    /// The exactness threshold at degree `l`: $\max(\varepsilon_{exact}, g\,l)$
+    /// with [`EXACT`] and the [`growth`](Certificate::growth) $g$; [`EXACT`] on the sphere.
+    pub fn exact_at(&self, l: usize) -> f64 {
+        EXACT.max(self.growth * l as f64)
     }
 
     /// The certificate of a rule on $S^2$, errors up to [`Certificate::lmax`].
@@ -143,7 +171,10 @@ impl Certificate {
     /// The certificate of a rule on $S^1$, errors up to [`Certificate::lmax`].
     pub fn circle(rule: &Rule<2>) -> Self {
         let meta = rule.meta();
-        Self::from_errors(meta, circle_errors(rule, Self::lmax(meta.degree)))
+        Self {
+            growth: CIRCLE_GROWTH,
+            ..Self::from_errors(meta, circle_errors(rule, Self::lmax(meta.degree)))
+        }
     }
 
     /// Whether degree `l` counts (all, or the even ones for a direction set).
@@ -151,11 +182,11 @@ impl Certificate {
         !self.even_only || l.is_multiple_of(2)
     }
 
-    /// The largest $p$ with $e_l \le$ [`EXACT`] for every counted $1\le l\le p$,
-    /// within the degrees computed.
+    /// The largest $p$ with $e_l \le$ [`Certificate::exact_at`] for every
+    /// counted $1\le l\le p$, within the degrees computed.
     pub fn measured(&self) -> usize {
         (1..self.errors.len())
-            .find(|&l| self.counts(l) && self.errors[l] > EXACT)
+            .find(|&l| self.counts(l) && self.errors[l] > self.exact_at(l))
             .map_or(self.errors.len() - 1, |l| l - 1)
     }
 
@@ -195,13 +226,15 @@ impl Certificate {
             claimed,
             computed: self.errors.len().saturating_sub(1),
         })?;
-        if let Some(l) = (1..=claimed as usize).find(|&l| self.counts(l) && self.errors[l] > EXACT)
+        if let Some(l) =
+            (1..=claimed as usize).find(|&l| self.counts(l) && self.errors[l] > self.exact_at(l))
         {
             return Err(CertificateError::NotExact {
                 name: name(),
                 claimed,
                 l,
                 error: self.errors[l],
+                tolerance: self.exact_at(l),
             });
         }
         if self.errors[next] <= INEXACT {
@@ -232,7 +265,23 @@ impl Certificate {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::registry::sphere;
+    use crate::registry::{circle, sphere};
+
+    /// `circle:410` is exact to degree 409 but its $e_{378} = 1.07\cdot10^{-14}$
+    /// is the rounding of a power 378 of its points: the fixed threshold
+    /// refuted it, the one growing with $l$ confirms it, and still refutes
+    /// a claim one degree too high.
+    #[test]
+    fn large_circle_rules_are_confirmed_to_their_degree() {
+        for n in [410, 1000] {
+            let rule = circle(&format!("circle:{n}")).expect("valid name");
+            let mut c = Certificate::circle(&rule);
+            assert!(c.errors.iter().take(n).any(|&e| e > EXACT), "circle:{n}");
+            assert_eq!(c.check(), Ok(n as u32 - 1), "circle:{n}");
+            c.claimed = Some(n as u32);
+            assert!(matches!(c.check(), Err(CertificateError::NotExact { l, .. }) if l == n));
+        }
+    }
 
     #[test]
     fn an_over_claimed_degree_is_not_confirmed() {

@@ -9,7 +9,7 @@
 //! | `circle:64` | 64 equally spaced points on $S^1$ |
 //! | `fibonacci:500` | spherical Fibonacci set of 500 points ($S^2$) |
 //! | `montecarlo:1000:seed=7` | 1000 i.i.d. uniform points, seed 7 (seed 0 if omitted) |
-//! | `montecarlo:1000:seed=7:antithetic` | 500 i.i.d. points and their opposites |
+//! | `montecarlo:1000:seed=7:antithetic` | 500 i.i.d. points and their opposites (N even; each option at most once) |
 //!
 //! and any name may end in modifiers, applied left to right: `:directions`
 //! (the antipodal half, [`Rule::directions`]) and `:rotated=S` (a uniformly
@@ -358,10 +358,19 @@ where
         ));
     };
     let n = parse_count(name, n, MONTECARLO_FORM)?;
-    let (mut seed, mut antithetic) = (0, false);
+    let (mut seed, mut antithetic) = (None, false);
     for option in options {
+        let twice = || {
+            bad(
+                name,
+                format!("`{option}` is given twice; keep one"),
+                MONTECARLO_FORM,
+            )
+        };
         match option.strip_prefix("seed=") {
-            Some(s) => seed = parse_seed(name, s, MONTECARLO_FORM)?,
+            Some(_) if seed.is_some() => return Err(twice()),
+            Some(s) => seed = Some(parse_seed(name, s, MONTECARLO_FORM)?),
+            None if *option == "antithetic" && antithetic => return Err(twice()),
             None if *option == "antithetic" => antithetic = true,
             None => {
                 let reason = format!("unknown option `{option}`");
@@ -369,7 +378,13 @@ where
             }
         }
     }
-    Ok(random::montecarlo(n, seed, antithetic))
+    if antithetic && !n.is_multiple_of(2) {
+        let reason = format!(
+            "N = {n} is odd: an antithetic rule is N/2 points and their opposites; give an even N"
+        );
+        return Err(bad(name, reason, MONTECARLO_FORM));
+    }
+    Ok(random::montecarlo(n, seed.unwrap_or(0), antithetic))
 }
 
 fn bad(name: &str, reason: String, form: &'static str) -> QuadratureError {

@@ -67,8 +67,8 @@ pub fn run(args: &Args) -> Result<(), Failure> {
         }
         Action::Check { name } => {
             let certificate = match find(name)? {
-                AnyRule::Circle(r) => Certificate::circle(&r),
-                AnyRule::Sphere(r) => Certificate::sphere(&r),
+                AnyRule::Circle(r) => Certificate::circle(checkable(&r)?),
+                AnyRule::Sphere(r) => Certificate::sphere(checkable(&r)?),
             };
             super::print_out(&check(&certificate))?;
             match certificate.confirms() {
@@ -79,6 +79,26 @@ pub fn run(args: &Args) -> Result<(), Failure> {
             }
         }
     }
+}
+
+/// The most work `rules check` takes, in mode evaluations (points × degrees
+/// checked): `circle:N` needs $N + 2$ degrees, so the cap admits `circle:4096`
+/// (about a second) and every built-in rule, and refuses `circle:30000`
+/// (29 s before the cap) or `montecarlo:10000000`.
+const MAX_CHECK_WORK: usize = 4096 * 4098;
+
+/// `rule` if `rules check` can afford it ([`MAX_CHECK_WORK`]).
+fn checkable<const D: usize>(rule: &Rule<D>) -> Result<&Rule<D>, Failure> {
+    let degrees = Certificate::lmax(rule.meta().degree) + 1;
+    let work = rule.len().saturating_mul(degrees);
+    if work > MAX_CHECK_WORK {
+        return Err(Failure::usage(format!(
+            "`{}` has {} points and {degrees} degrees to check, {work} mode evaluations; `rules check` takes at most {MAX_CHECK_WORK} (circle:4096): check a smaller rule of the family",
+            rule.meta().name,
+            rule.len()
+        )));
+    }
+    Ok(rule)
 }
 
 /// Both registry tables, columns aligned.
@@ -175,8 +195,9 @@ fn check(c: &Certificate) -> String {
             };
             let _ = writeln!(
                 out,
-                "certified degree: {p} ({verdict}: e_l <= {EXACT:e} up to l = {}, \
+                "certified degree: {p} ({verdict}: e_l <= {} up to l = {}, \
                  e_{next} = {:.3e}, above {INEXACT:e} required)",
+                threshold(c),
                 c.measured(),
                 c.errors[next]
             );
@@ -185,10 +206,20 @@ fn check(c: &Certificate) -> String {
             let _ = writeln!(
                 out,
                 "certified degree: none claimed (a random rule is exact for constants only; \
-                 e_l <= {EXACT:e} up to l = {})",
+                 e_l <= {} up to l = {})",
+                threshold(c),
                 c.measured()
             );
         }
     }
     out
+}
+
+/// The exactness threshold as printed: [`EXACT`], or its growth with $l$ on the circle.
+fn threshold(c: &Certificate) -> String {
+    if c.growth > 0.0 {
+        format!("max({EXACT:e}, {:.2e}·l)", c.growth)
+    } else {
+        format!("{EXACT:e}")
+    }
 }

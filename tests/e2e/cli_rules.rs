@@ -152,3 +152,25 @@ fn unknown_family_exits_2_with_one_line_listing_the_families() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("lebedev:5"));
 }
+
+/// `circle:410` failed its own certificate (e_378 = 1.07e-14 against a fixed
+/// 1e-14); the threshold now grows with the degree, and rules too large for
+/// the check, odd antithetic rules and repeated modifiers are refused.
+#[test]
+fn check_scales_with_the_rule_and_refuses_what_it_cannot_do() {
+    let o = mohr(&["rules", "check", "circle:410"]);
+    let text = stdout(&o);
+    assert!(o.status.success(), "{text}");
+    assert!(text.contains("certified degree: 409 (confirmed"), "{text}");
+    assert!(text.contains("max(1e-14, 8.88e-16·l)"), "{text}");
+    for (name, part) in [
+        ("circle:100000", "at most 16785408 (circle:4096)"),
+        ("montecarlo:5:antithetic", "N = 5 is odd"),
+        ("montecarlo:6:seed=1:seed=2", "`seed=2` is given twice"),
+    ] {
+        let o = mohr(&["rules", "check", name]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{name}: {err}");
+        assert!(err.contains(part), "{name}: `{part}` missing in {err}");
+    }
+}

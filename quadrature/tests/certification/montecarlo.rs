@@ -130,7 +130,7 @@ fn antithetic_rule_kills_odd_moments() {
 fn same_seed_gives_a_bit_identical_rule() {
     for name in [
         "montecarlo:1000:seed=7",
-        "montecarlo:999:seed=7:antithetic",
+        "montecarlo:998:seed=7:antithetic",
         "fibonacci:500",
     ] {
         assert_eq!(

@@ -111,6 +111,10 @@ fn bad_names_give_typed_errors_that_say_what_to_do() {
         "montecarlo:10:seed=-1",
         "montecarlo:10:sed=1",
         "fibonacci:20000000",
+        // Odd N cannot be antipodal; a modifier given twice is ambiguous.
+        "montecarlo:5:antithetic",
+        "montecarlo:10:seed=1:seed=2",
+        "montecarlo:10:antithetic:seed=3:antithetic",
     ] {
         let err = sphere(bad).expect_err(bad);
         assert!(

@@ -60,7 +60,7 @@ fn every_built_in_rule_has_unit_points_and_unit_mass() {
         "circle:1",
         "circle:7",
         "circle:1000",
-        "montecarlo:501:seed=4:antithetic",
+        "montecarlo:502:seed=4:antithetic",
     ] {
         check_basic(&mohr_quadrature::circle(name).expect("valid name"));
     }
