@@ -99,12 +99,90 @@ fn matrix<const M: usize>(m: &MandelMatrix<M>) -> Value {
     )
 }
 
+/// `Ok` if every one of `values` is finite; else the error naming `what`
+/// and the input `columns` it is computed from (a non-finite result would
+/// print as `null`).
+fn finite<'a>(
+    what: &str,
+    columns: &str,
+    values: impl IntoIterator<Item = &'a f64>,
+) -> Result<(), Failure> {
+    match values.into_iter().find(|x| !x.is_finite()) {
+        None => Ok(()),
+        Some(x) => Err(Failure::usage(format!(
+            "{what} is {x}, not a finite number: {columns} overflow; give them in other units"
+        ))),
+    }
+}
+
+/// Whether the fabric $\langle\mathbf n\otimes\mathbf n\rangle$ (trace one,
+/// positive semi-definite) is singular to rounding: a pivot of its Cholesky
+/// elimination at most $10^{-12}$ (its eigenvalues are at least $1/D$ on
+/// average, so a zero pivot means a direction no contact normal reaches).
+fn singular<const D: usize>(fabric: &Tensor2<D>) -> bool {
+    let mut a: [[f64; D]; D] = std::array::from_fn(|i| std::array::from_fn(|j| fabric[(i, j)]));
+    for k in 0..D {
+        let pivot = a[k][k];
+        if pivot <= 1e-12 {
+            return true;
+        }
+        let row = a[k];
+        for r in a.iter_mut().skip(k + 1) {
+            let f = r[k] / pivot;
+            for (x, y) in r.iter_mut().zip(row).skip(k) {
+                *x -= f * y;
+            }
+        }
+    }
+    false
+}
+
 /// Everything `homogenize` reports, as JSON (the text form is rendered from it).
-fn summary<const D: usize, const M: usize>(data: &DemData, a: &Assembly<D>) -> Value
+///
+/// # Errors
+/// A result that is not finite, naming the columns it comes from.
+fn summary<const D: usize, const M: usize>(
+    data: &DemData,
+    a: &Assembly<D>,
+) -> Result<Value, Failure>
 where
     Dim<D>: MandelDim<M>,
 {
     let h = a.homogenize::<M>();
+    let forces = "the forces (fx,fy[,fz] or fn*,ft*) times the branch vectors over V";
+    let stiffness = "the stiffnesses kn,kt times the squared branch vectors over V";
+    if let Some(s) = &h.stress {
+        finite("the stress (eq. 12)", forces, s.sym.iter())?;
+    }
+    if let Some(st) = a.force_stats() {
+        let stats = [
+            st.mean_normal,
+            st.std_normal,
+            st.min_normal,
+            st.max_normal,
+            st.mean_tangential,
+            st.max_tangential,
+        ];
+        finite("a force statistic", "the force columns", &stats)?;
+    }
+    if let Some(c) = &h.voigt {
+        finite("the Voigt tensor (eq. 16)", stiffness, c.iter())?;
+        let iso = IsotropicFit::of_mandel::<D, M>(c).iso;
+        let constants = [
+            iso.young(),
+            iso.poisson(),
+            iso.bulk::<D>(),
+            iso.lambda,
+            iso.mu,
+        ];
+        finite("a nearest isotropic constant", stiffness, &constants)?;
+        if let Ok(nt) = NormalTangential::from_isotropic_in::<D>(&iso) {
+            finite("a microplane modulus", stiffness, &[nt.c_n, nt.c_t])?;
+        }
+        if let Ok(v) = VolumetricDeviatoricTangential::from_isotropic_in::<D>(&iso, 1.0) {
+            finite("a V–D–T modulus", stiffness, &[v.c_v, v.c_d, v.c_t])?;
+        }
+    }
     let order: Vec<String> = <Dim<D> as MandelDim<M>>::PAIRS
         .iter()
         .map(|(i, j)| format!("{}{}", i + 1, j + 1))
@@ -151,6 +229,13 @@ where
         });
     }
     if let Some(c) = &h.voigt {
+        // A fabric with a zero eigenvalue (coplanar contacts in 3-D, one
+        // direction) has a singular Voigt tensor: no stiffness along that axis.
+        if singular(&h.fabric2) {
+            out["warnings"] = json!([format!(
+                "the fabric <n⊗n> is singular (the contact normals span fewer than {D} dimensions), so the Voigt tensor is singular: it has no stiffness along some axis, and E, ν, C_N, C_T below describe its nearest isotropic tensor, not this assembly"
+            )]);
+        }
         let fit = IsotropicFit::of_mandel::<D, M>(c);
         let iso = fit.iso;
         out["voigt"] = json!({
@@ -170,7 +255,7 @@ where
             },
         });
     }
-    out
+    Ok(out)
 }
 
 fn f(v: &Value) -> String {
@@ -269,6 +354,9 @@ fn text(s: &Value) -> String {
         .as_array()
         .map(|a| a.iter().filter_map(Value::as_str).collect())
         .unwrap_or_default();
+    for w in s["warnings"].as_array().into_iter().flatten() {
+        t += &format!("warning: {}\n", w.as_str().unwrap_or_default());
+    }
     match s.get("voigt") {
         Some(v) => {
             t += &format!(
@@ -322,7 +410,7 @@ pub fn run(args: &Args) -> Result<(), Failure> {
     let s = match &data.assembly {
         DemAssembly::Two(a) => summary::<2, 3>(&data, a),
         DemAssembly::Three(a) => summary::<3, 6>(&data, a),
-    };
+    }?;
     let out = if args.format == "json" {
         serde_json::to_string_pretty(&s).map_err(|e| Failure::runtime(e.to_string()))? + "\n"
     } else {

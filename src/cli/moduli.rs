@@ -108,10 +108,7 @@ fn input<const D: usize>(a: &Args) -> Result<(Isotropic, String), Failure> {
         ("--E/--nu", a.e.is_some() || a.nu.is_some()),
         ("--lambda/--mu", a.lambda.is_some() || a.mu.is_some()),
         ("--K/--G", a.k.is_some() || a.g.is_some()),
-        (
-            "--CN/--CT",
-            a.cn.is_some() && a.cv.is_none() && a.cd.is_none(),
-        ),
+        ("--CN/--CT", a.cn.is_some()),
         ("--CV/--CD/--CT", a.cv.is_some() || a.cd.is_some()),
         ("--kN/--kT", a.kn.is_some() || a.kt.is_some()),
     ];
@@ -138,12 +135,29 @@ fn input<const D: usize>(a: &Args) -> Result<(Isotropic, String), Failure> {
     let need =
         |x: Option<f64>, flag: &str| x.ok_or_else(|| usage(format!("{} needs {flag}", chosen[0])));
     let finite = |x: f64, flag: &str| {
-        if x.is_finite() {
-            Ok(x)
-        } else {
+        if !x.is_finite() {
             Err(usage(format!("{flag} = {x} must be a finite number")))
+        } else if x != 0.0 && !x.is_normal() {
+            Err(usage(format!(
+                "{flag} = {x:e} is subnormal (0 < |x| < {:e}), where doubles lose their digits; give 0 or a value in that range or above (other units)",
+                f64::MIN_POSITIVE
+            )))
+        } else {
+            Ok(x)
         }
     };
+    for (x, flag) in [
+        (a.e, "--E"),
+        (a.nu, "--nu"),
+        (a.k, "--K"),
+        (a.g, "--G"),
+        (a.r, "--r"),
+        (a.volume, "--V"),
+    ] {
+        if let Some(x) = x {
+            finite(x, flag)?;
+        }
+    }
     let text = [
         given("E", a.e),
         given("ν", a.nu),
@@ -169,7 +183,8 @@ fn input<const D: usize>(a: &Args) -> Result<(Isotropic, String), Failure> {
             "--lambda/--mu" => Isotropic::from_lame(
                 finite(need(a.lambda, "--lambda")?, "--lambda")?,
                 finite(need(a.mu, "--mu")?, "--mu")?,
-            ),
+            )
+            .map_err(usage)?,
             "--K/--G" => Isotropic::from_bulk_shear::<D>(need(a.k, "--K")?, need(a.g, "--G")?)
                 .map_err(usage)?,
             "--CN/--CT" => NormalTangential {
@@ -193,9 +208,25 @@ fn input<const D: usize>(a: &Args) -> Result<(Isotropic, String), Failure> {
                     .isotropic::<D>(&k)
             }
         };
-    // Every input must describe a positive definite tensor (μ > 0, K > 0).
+    // Every input must give finite constants (no overflow, no digits lost
+    // below the normal range) of a positive definite tensor (μ > 0, K > 0).
+    representable(&[("λ", iso.lambda), ("μ", iso.mu)], &text)?;
     VolumetricDeviatoricTangential::from_isotropic_in::<D>(&iso, 1.0).map_err(usage)?;
     Ok((iso, text))
+}
+
+/// `Ok` if every value is finite and zero or normal; else the error naming
+/// the first that is not and the input it came from.
+fn representable(values: &[(&str, f64)], given: &str) -> Result<(), Failure> {
+    match values
+        .iter()
+        .find(|(_, x)| !x.is_finite() || (*x != 0.0 && !x.is_normal()))
+    {
+        None => Ok(()),
+        Some((name, x)) => Err(usage(format!(
+            "{name} = {x:e} is not a representable result: the input {given} overflows or underflows in the conversion; give constants well inside the range of doubles (other units)"
+        ))),
+    }
 }
 
 fn packing(a: &Args) -> Result<Option<Packing>, Failure> {
@@ -229,7 +260,12 @@ fn groups<const D: usize>(a: &Args, iso: &Isotropic) -> Result<Vec<Group>, Failu
         g(
             "engineering",
             "Young's modulus, Poisson's ratio",
-            Ok(vec![("E", iso.young()), ("nu", iso.poisson())]),
+            // The E and ν typed, not their round trip through (λ, μ) (ν = 0.3
+            // would come back as 0.30000000000000004).
+            Ok(vec![
+                ("E", a.e.unwrap_or_else(|| iso.young())),
+                ("nu", a.nu.unwrap_or_else(|| iso.poisson())),
+            ]),
         ),
         g(
             "lame",
@@ -266,6 +302,11 @@ fn groups<const D: usize>(a: &Args, iso: &Isotropic) -> Result<Vec<Group>, Failu
 fn convert<const D: usize>(a: &Args) -> Result<(), Failure> {
     let (iso, given) = input::<D>(a)?;
     let all = groups::<D>(a, &iso)?;
+    for g in &all {
+        if let Ok(values) = &g.values {
+            representable(values, &given)?;
+        }
+    }
     let chosen: Vec<&Group> = all
         .iter()
         .filter(|g| a.to == "all" || g.key == a.to)

@@ -249,3 +249,80 @@ fn homogenize_needs_a_volume_and_refuses_a_bad_one() {
         stderr(&o)
     );
 }
+
+/// A run of `mohr` that must fail with exit 2 and name every one of `parts`.
+fn refused(args: &[&str], parts: &[&str]) {
+    let o = mohr(args);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {}{err}", stdout(&o));
+    for p in parts {
+        assert!(err.contains(p), "{args:?}: `{p}` missing in {err}");
+    }
+}
+
+/// Overflow and subnormal inputs were printed as `E = inf` or ν = 0.2002
+/// with exit 0; conflicting groups silently dropped --CN; ν = 0.3 came back
+/// as 0.30000000000000004.
+#[test]
+fn moduli_refuse_what_they_cannot_represent() {
+    refused(
+        &["moduli", "--E", "1e308", "--nu", "0.2"],
+        &["not a representable result", "E = 1e308, ν = 0.2"],
+    );
+    refused(
+        &["moduli", "--E", "1e-320", "--nu", "0.2"],
+        &["--E = 1e-320 is subnormal", "2.2250738585072014e-308"],
+    );
+    refused(
+        &["moduli", "--CN", "5", "--CV", "1", "--CD", "1", "--CT", "1"],
+        &["--CN/--CT and --CV/--CD/--CT"],
+    );
+    let o = mohr(&["moduli", "--E", "30000", "--nu", "0.3", "--format", "json"]);
+    let v = json(&o);
+    assert_eq!(v["engineering"]["nu"].as_f64(), Some(0.3), "{v}");
+    assert_eq!(v["engineering"]["E"].as_f64(), Some(30000.0), "{v}");
+}
+
+/// Writes `text` to a file of its own in the temporary directory.
+fn temp_csv(name: &str, text: &str) -> PathBuf {
+    let path = std::env::temp_dir().join(format!("mohr-{}-{name}", std::process::id()));
+    std::fs::write(&path, text).expect("temp file");
+    path
+}
+
+/// A force of 1e308 printed σ11 as `null`, k_N = 1e308 every isotropic
+/// constant, with exit 0; a degenerate fabric reported E, ν without a word.
+#[test]
+fn homogenize_refuses_overflow_and_warns_of_a_singular_fabric() {
+    let forces = temp_csv("forces.csv", "lx,ly,fx,fy\n1,0,1e308,0\n1,0,1e308,0\n");
+    let stiff = temp_csv(
+        "stiff.csv",
+        "lx,ly,kn,kt\n1,0,1e308,1e308\n0,1,1e308,1e308\n",
+    );
+    let flat = temp_csv("flat.csv", "lx,ly,lz,kn,kt\n1,0,0,1,1\n0,1,0,1,1\n");
+    for (file, parts) in [
+        (&forces, ["the stress (eq. 12) is -inf", "the forces"]),
+        (&stiff, ["not a finite number", "the stiffnesses kn,kt"]),
+    ] {
+        for format in ["text", "json"] {
+            let f = file.to_str().expect("utf-8 path");
+            refused(
+                &["homogenize", f, "--volume", "1", "--format", format],
+                &parts,
+            );
+        }
+    }
+    let o = mohr(&["homogenize", flat.to_str().expect("utf-8"), "--volume", "1"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    let warning = text
+        .find("warning: the fabric <n⊗n> is singular")
+        .expect(&text);
+    assert!(
+        warning < text.find("nearest isotropic").expect(&text),
+        "{text}"
+    );
+    for p in [forces, stiff, flat] {
+        let _ = std::fs::remove_file(p);
+    }
+}
