@@ -27,6 +27,17 @@ pub enum ReportError {
         /// What went wrong.
         reason: String,
     },
+    /// A directory with files the report did not write: it is not empty and
+    /// holds no marker [`MARKER`] of an earlier report.
+    #[error(
+        "{dir} holds files not written by `mohr report` (e.g. {file}; no {MARKER} marker), which it could replace; give a new or empty directory"
+    )]
+    NotOwned {
+        /// The directory.
+        dir: String,
+        /// One of its entries.
+        file: String,
+    },
     /// A file could not be written; files written before it are complete.
     #[error("cannot write {path}: {source}; check that the directory is writable")]
     Io {
@@ -92,24 +103,67 @@ impl Report {
         files
     }
 
-    /// Writes the files into `dir` (created if missing). Each file is first
+    /// Writes the files into `dir` (created if missing), with the marker
+    /// [`MARKER`] that makes the directory the report's. Only a missing or
+    /// empty directory, or one with that marker, is written into ([`owned`]),
+    /// so a user's own `index.md` is never overwritten. Each file is first
     /// written beside its target and then renamed over it, so an interrupted
-    /// run never leaves a half-written file. Returns the number of files.
+    /// run never leaves a half-written file. Returns the number of files
+    /// (without the marker).
     ///
     /// # Errors
+    /// [`ReportError::NotOwned`] before anything is written, for a directory
+    /// the report does not own;
     /// [`ReportError::Io`] naming the file that could not be written.
     pub fn write(&self, dir: &Path) -> Result<usize, ReportError> {
         let io = |path: &Path| {
             let path = path.display().to_string();
             move |source| ReportError::Io { path, source }
         };
-        fs::create_dir_all(dir).map_err(io(dir))?;
+        owned(dir)?;
         let files = self.files();
+        fs::create_dir_all(dir).map_err(io(dir))?;
+        let marker = dir.join(MARKER);
+        crate::write_atomically(&marker, MARKER_TEXT).map_err(io(&marker))?;
         for (name, contents) in &files {
             let target = dir.join(name);
             crate::write_atomically(&target, contents).map_err(io(&target))?;
         }
         Ok(files.len())
+    }
+}
+
+/// The file that marks a directory as written by the report (hidden, so
+/// that listings of the report skip it).
+pub const MARKER: &str = ".mohr-report";
+
+const MARKER_TEXT: &str =
+    "This directory is written by `mohr report`; its files are replaced on the next run.\n";
+
+/// `Ok` if the report may write into `dir`: it is missing, empty, or holds
+/// the [`MARKER`] of an earlier report.
+///
+/// # Errors
+/// [`ReportError::NotOwned`] naming one of its entries; [`ReportError::Io`] if
+/// it cannot be listed.
+pub fn owned(dir: &Path) -> Result<(), ReportError> {
+    if !dir.exists() || dir.join(MARKER).exists() {
+        return Ok(());
+    }
+    let io = |source| ReportError::Io {
+        path: dir.display().to_string(),
+        source,
+    };
+    match fs::read_dir(dir).map_err(io)?.next() {
+        None => Ok(()),
+        Some(entry) => Err(ReportError::NotOwned {
+            dir: dir.display().to_string(),
+            file: entry
+                .map_err(io)?
+                .file_name()
+                .to_string_lossy()
+                .into_owned(),
+        }),
     }
 }
 

@@ -51,3 +51,19 @@ fn a_bad_dimension_exits_2_with_one_line_naming_the_allowed_values() {
     assert_eq!(err.trim_end().lines().count(), 1, "not one line: {err}");
     assert!(err.contains('4') && err.contains("2, 3"), "{err}");
 }
+
+/// `report --out DIR` replaced a user's DIR/index.md; a directory with files
+/// the report did not write is refused before anything is computed or written.
+#[test]
+fn report_refuses_a_directory_it_does_not_own() {
+    let dir = std::env::temp_dir().join(format!("mohr-report-owned-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let index = dir.join("index.md");
+    std::fs::write(&index, "my notes\n").expect("user file");
+    let o = mohr(&["report", "--out", dir.to_str().expect("utf-8")]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("not written by `mohr report`"), "{err}");
+    assert_eq!(std::fs::read_to_string(&index).expect("kept"), "my notes\n");
+    let _ = std::fs::remove_dir_all(&dir);
+}
