@@ -9,6 +9,8 @@
 //! directions (criterion's throughput in elements). `stress-portable` times
 //! the baseline instruction set ([`Model::portable`]) where the others are
 //! dispatched to AVX2 when the CPU has it; the results are the same bits.
+//! `stress-checked` times [`Model::try_stress`], the update that refuses
+//! non-finite strains and results, against `stress`.
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use mohr_core::plasticity::{Model, Model3, State3};
@@ -64,6 +66,11 @@ fn update(c: &mut Criterion) {
             b.iter(|| black_box(m.stress(&from, black_box(e), &mut to)))
         });
         if ["bazant-oh:21", "icosahedral:61", "lebedev:131"].contains(&name) {
+            // The checked update: the same step plus the finiteness checks of
+            // the strain, the stress and the new state.
+            g.bench_with_input(BenchmarkId::new("stress-checked", name), &eps, |b, e| {
+                b.iter(|| black_box(m.try_stress(&from, black_box(e), &mut to)))
+            });
             let p = m.clone().portable();
             g.bench_with_input(BenchmarkId::new("stress-portable", name), &eps, |b, e| {
                 b.iter(|| black_box(p.stress(&from, black_box(e), &mut to)))

@@ -88,7 +88,7 @@ pub enum MaterialError {
     /// Poisson's ratio in $(1/4, 1/2)$: elastic, but the normal–tangential
     /// split would need $C_T < 0$ (eqs. 43–44).
     #[error(
-        "Poisson's ratio ν = {nu} is outside -1 ≤ ν ≤ 1/4, the range of the normal–tangential split with C_T ≥ 0 (eqs. 23, 42); use the volumetric–deviatoric–tangential (V–D–T) split, which covers -1 < ν < 1/2"
+        "Poisson's ratio ν = {nu} is outside -1 ≤ ν ≤ 1/4, the range of the normal–tangential split with C_T ≥ 0 (eqs. 23, 42) that the plastic microplane law is built on; give ν ≤ 1/4 (the elastic V–D–T split of `mohr moduli --to vdt` covers -1 < ν < 1/2, the plastic law does not)"
     )]
     PoissonOutsideSplit {
         /// The value given.
@@ -123,7 +123,7 @@ pub enum MaterialError {
     },
     /// Softening at or beyond $-C_T$, or a non-finite hardening modulus.
     #[error(
-        "hardening modulus H = {value} must be finite and > -k_T = {min}; softening at or beyond -k_T makes the return map ill-posed"
+        "hardening modulus H = {value} must be finite and > -C_T = {min} (C_T, the tangential microplane modulus of E and ν, eq. 44); softening at or beyond -C_T makes the return map ill-posed"
     )]
     Hardening {
         /// The value given.

@@ -132,6 +132,22 @@ fn out_of_range_poisson_ratio_points_to_the_vdt_split() {
     assert_eq!(err, MaterialError::PoissonOutsideSplit { nu: 0.3 });
     assert_eq!(err.field(), "poisson");
     assert!(err.to_string().contains("V–D–T"), "{err}");
+    // …without suggesting that the plastic law (`mohr drive`) takes that split.
+    assert!(
+        err.to_string().contains("give ν ≤ 1/4")
+            && err.to_string().contains("the plastic law does not"),
+        "{err}"
+    );
+    // The hardening bound of a material is −C_T (the modulus of E, ν), not a contact's −k_T.
+    let err = Material::new(1.0, 0.2, 30.0)
+        .with_hardening(-10.0)
+        .law()
+        .expect_err("H < -C_T");
+    assert!(matches!(err, MaterialError::Hardening { .. }), "{err:?}");
+    assert!(
+        err.to_string().contains("> -C_T = ") && !err.to_string().contains("k_T"),
+        "{err}"
+    );
     assert_eq!(
         Material::new(1.0, 0.5, 30.0).moduli(),
         Err(MaterialError::Poisson { nu: 0.5 })
