@@ -139,7 +139,7 @@ fn input<const D: usize>(a: &Args) -> Result<(Isotropic, String), Failure> {
             Err(usage(format!("{flag} = {x} must be a finite number")))
         } else if x != 0.0 && !x.is_normal() {
             Err(usage(format!(
-                "{flag} = {x:e} is subnormal (0 < |x| < {:e}), where doubles lose their digits; give 0 or a value in that range or above (other units)",
+                "{flag} = {x:e} is subnormal (0 < |x| < {:e}), where doubles lose their digits; give 0 or a magnitude of at least that (other units)",
                 f64::MIN_POSITIVE
             )))
         } else {

@@ -7,9 +7,14 @@
 //! The contract of the library boundary: every constructor of a [`Model`]
 //! refuses non-finite or overflowing data ([`super::GeometryError`]), and
 //! the checked update refuses what the constructors cannot see, the strain.
-//! The unchecked update stays for callers that guarantee finite strains; the
-//! cost of the check is measured in `core/benches/material_point.rs`
-//! (`stress-checked`).
+//! The unchecked update stays the hot path, for callers that guarantee
+//! finite strains: the checks scan the strain, the stress and every internal
+//! variable of the new state, which `core/benches/material_point.rs`
+//! (`stress-checked` against `stress`, alternated A/B/A/B on a shared 2-core
+//! machine) measured at 408–420 ns against 309–325 ns for `bazant-oh:21`
+//! (21 directions, +25–35 %) and 48–53 µs against 43–50 µs for `lebedev:131`
+//! (2905 directions, +7–12 %): too much to impose on every update of the
+//! small rules the driver iterates on.
 
 use super::model::Model;
 use super::state::State;
