@@ -77,6 +77,20 @@ pub enum MaterialError {
         /// The value given.
         value: f64,
     },
+    /// Young's modulus so large or so small that the squares of the moduli
+    /// (norms of the tangent, the driver's stress scale) overflow or
+    /// underflow: a matter of units, not of the material's strength.
+    #[error(
+        "E = {value:e} is outside {min:e} ≤ E ≤ {max:e}, where the squares of the moduli (norms of the tangent) overflow or underflow; give E in other units (e.g. N/mm² instead of Pa)"
+    )]
+    YoungRange {
+        /// The value given.
+        value: f64,
+        /// The smallest $E$ accepted, [`YOUNG_RANGE`]'s start.
+        min: f64,
+        /// The largest $E$ accepted, [`YOUNG_RANGE`]'s end.
+        max: f64,
+    },
     /// Poisson's ratio outside $(-1, 1/2)$: no isotropic elastic material has it.
     #[error(
         "Poisson's ratio ν = {nu} is outside (-1, 1/2), where an isotropic elastic tensor is positive definite; give a value in that open interval"
@@ -133,12 +147,18 @@ pub enum MaterialError {
     },
 }
 
+/// The Young's moduli a [`Material`] accepts: the moduli of eq. 44 are a few
+/// times $E$, and their squares (summed over 36 tangent entries) stay finite
+/// and normal for $10^{-150} \le E \le 10^{150}$, with a margin of
+/// $10^{4}$ on each side.
+pub const YOUNG_RANGE: std::ops::RangeInclusive<f64> = 1e-150..=1e150;
+
 impl MaterialError {
     /// The [`Material`] key of the parameter at fault: `"young"`, `"poisson"`,
     /// `"friction"`, `"yield"` or `"hardening"`.
     pub fn field(&self) -> &'static str {
         match self {
-            Self::Young { .. } => "young",
+            Self::Young { .. } | Self::YoungRange { .. } => "young",
             Self::Poisson { .. } | Self::PoissonOutsideSplit { .. } | Self::Stiffness { .. } => {
                 "poisson"
             }
@@ -197,8 +217,8 @@ impl Material {
     /// $C_T = \frac{E}{1+\nu}\frac{1-4\nu}{1-2\nu}$ (computed as $2\mu + 3\lambda$, $2\mu - 2\lambda$, eq. 43).
     ///
     /// # Errors
-    /// [`MaterialError::Young`], [`MaterialError::Poisson`] or
-    /// [`MaterialError::PoissonOutsideSplit`].
+    /// [`MaterialError::Young`], [`MaterialError::YoungRange`],
+    /// [`MaterialError::Poisson`] or [`MaterialError::PoissonOutsideSplit`].
     pub fn moduli(&self) -> Result<NormalTangential, MaterialError> {
         self.moduli_in::<3>()
     }
@@ -209,6 +229,13 @@ impl Material {
     /// # Errors
     /// As [`Material::moduli`].
     pub fn moduli_in<const D: usize>(&self) -> Result<NormalTangential, MaterialError> {
+        if self.young > 0.0 && self.young.is_finite() && !YOUNG_RANGE.contains(&self.young) {
+            return Err(MaterialError::YoungRange {
+                value: self.young,
+                min: *YOUNG_RANGE.start(),
+                max: *YOUNG_RANGE.end(),
+            });
+        }
         let iso = Isotropic::from_young_poisson(self.young, self.poisson).map_err(|e| match e {
             ModuliError::PoissonOutOfRange { nu } => MaterialError::Poisson { nu },
             ModuliError::NotPositive { value, .. } | ModuliError::NotFinite { value, .. } => {

@@ -138,6 +138,22 @@ fn out_of_range_poisson_ratio_points_to_the_vdt_split() {
             && err.to_string().contains("the plastic law does not"),
         "{err}"
     );
+    // E = 1e300 is a matter of units, named as such (the driver blamed the
+    // material's strength after its norms overflowed).
+    for e in [1e300, 1e-300] {
+        let err = Material::new(e, 0.2, 30.0)
+            .law()
+            .expect_err("E out of range");
+        assert!(
+            matches!(err, MaterialError::YoungRange { value, .. } if value == e),
+            "{err:?}"
+        );
+        assert_eq!(err.field(), "young");
+        assert!(err.to_string().contains("1e-150 ≤ E ≤ 1e150"), "{err}");
+    }
+    Material::new(1e150, 0.2, 30.0)
+        .law()
+        .expect("the largest E");
     // The hardening bound of a material is −C_T (the modulus of E, ν), not a contact's −k_T.
     let err = Material::new(1.0, 0.2, 30.0)
         .with_hardening(-10.0)
