@@ -77,6 +77,20 @@ pub enum MaterialError {
         /// The value given.
         value: f64,
     },
+    /// Young's modulus so large or so small that the squares of the moduli
+    /// (norms of the tangent, the driver's stress scale) overflow or
+    /// underflow: a matter of units, not of the material's strength.
+    #[error(
+        "E = {value:e} is outside {min:e} ≤ E ≤ {max:e}, where the squares of the moduli (norms of the tangent) overflow or underflow; give E in other units (e.g. N/mm² instead of Pa)"
+    )]
+    YoungRange {
+        /// The value given.
+        value: f64,
+        /// The smallest $E$ accepted, [`YOUNG_RANGE`]'s start.
+        min: f64,
+        /// The largest $E$ accepted, [`YOUNG_RANGE`]'s end.
+        max: f64,
+    },
     /// Poisson's ratio outside $(-1, 1/2)$: no isotropic elastic material has it.
     #[error(
         "Poisson's ratio ν = {nu} is outside (-1, 1/2), where an isotropic elastic tensor is positive definite; give a value in that open interval"
@@ -88,7 +102,7 @@ pub enum MaterialError {
     /// Poisson's ratio in $(1/4, 1/2)$: elastic, but the normal–tangential
     /// split would need $C_T < 0$ (eqs. 43–44).
     #[error(
-        "Poisson's ratio ν = {nu} is outside -1 ≤ ν ≤ 1/4, the range of the normal–tangential split with C_T ≥ 0 (eqs. 23, 42); use the volumetric–deviatoric–tangential (V–D–T) split, which covers -1 < ν < 1/2"
+        "Poisson's ratio ν = {nu} is outside -1 ≤ ν ≤ 1/4, the range of the normal–tangential split with C_T ≥ 0 (eqs. 23, 42) that the plastic microplane law is built on; give ν ≤ 1/4 (the elastic V–D–T split of `mohr moduli --to vdt` covers -1 < ν < 1/2, the plastic law does not)"
     )]
     PoissonOutsideSplit {
         /// The value given.
@@ -98,25 +112,37 @@ pub enum MaterialError {
     /// eq. 44 that is not positive as the law's stiffness ($C_T = 0$ at
     /// $\nu = 1/4$, no tangential stiffness for the return map), the friction
     /// angle, the yield stress or the hardening modulus. The message is the
-    /// law's, with the way out for $C_T = 0$ added to a stiffness error.
-    #[error("{0}{hint}", hint = stiffness_hint(.0))]
+    /// law's, said in the material's terms: a stiffness error gets the way out
+    /// for $C_T = 0$, and the hardening bound is $-C_T$, the tangential modulus
+    /// of $E$ and $\nu$.
+    #[error("{}", law_message(.0))]
     Law(LawError),
 }
 
-/// What to give instead of $\nu = 1/4$ when the law refuses a modulus as its stiffness.
-fn stiffness_hint(e: &LawError) -> &'static str {
+/// The law's message for a [`Material`]: its stiffnesses are the moduli
+/// $C_N$, $C_T$ of eq. 44.
+fn law_message(e: &LawError) -> String {
     match e {
-        LawError::Stiffness { .. } => " (C_T = 0 at ν = 1/4; give ν < 1/4)",
-        LawError::Friction { .. } | LawError::Yield { .. } | LawError::Hardening { .. } => "",
+        LawError::Stiffness { .. } => format!("{e} (C_T = 0 at ν = 1/4; give ν < 1/4)"),
+        LawError::Hardening { value, min } => format!(
+            "hardening modulus H = {value} must be finite and > -C_T = {min} (C_T, the tangential microplane modulus of E and ν, eq. 44); softening at or beyond -C_T makes the return map ill-posed"
+        ),
+        LawError::Friction { .. } | LawError::Yield { .. } => e.to_string(),
     }
 }
+
+/// The Young's moduli a [`Material`] accepts: the moduli of eq. 44 are a few
+/// times $E$, and their squares (summed over 36 tangent entries) stay finite
+/// and normal for $10^{-150} \le E \le 10^{150}$, with a margin of
+/// $10^{4}$ on each side.
+pub const YOUNG_RANGE: std::ops::RangeInclusive<f64> = 1e-150..=1e150;
 
 impl MaterialError {
     /// The [`Material`] key of the parameter at fault: `"young"`, `"poisson"`,
     /// `"friction"`, `"yield"` or `"hardening"`.
     pub fn field(&self) -> &'static str {
         match self {
-            Self::Young { .. } => "young",
+            Self::Young { .. } | Self::YoungRange { .. } => "young",
             Self::Poisson { .. }
             | Self::PoissonOutsideSplit { .. }
             | Self::Law(LawError::Stiffness { .. }) => "poisson",
@@ -172,8 +198,8 @@ impl Material {
     /// $C_T = \frac{E}{1+\nu}\frac{1-4\nu}{1-2\nu}$ (computed as $2\mu + 3\lambda$, $2\mu - 2\lambda$, eq. 43).
     ///
     /// # Errors
-    /// [`MaterialError::Young`], [`MaterialError::Poisson`] or
-    /// [`MaterialError::PoissonOutsideSplit`].
+    /// [`MaterialError::Young`], [`MaterialError::YoungRange`],
+    /// [`MaterialError::Poisson`] or [`MaterialError::PoissonOutsideSplit`].
     pub fn moduli(&self) -> Result<NormalTangential, MaterialError> {
         self.moduli_in::<3>()
     }
@@ -184,9 +210,18 @@ impl Material {
     /// # Errors
     /// As [`Material::moduli`].
     pub fn moduli_in<const D: usize>(&self) -> Result<NormalTangential, MaterialError> {
+        if self.young > 0.0 && self.young.is_finite() && !YOUNG_RANGE.contains(&self.young) {
+            return Err(MaterialError::YoungRange {
+                value: self.young,
+                min: *YOUNG_RANGE.start(),
+                max: *YOUNG_RANGE.end(),
+            });
+        }
         let iso = Isotropic::from_young_poisson(self.young, self.poisson).map_err(|e| match e {
             ModuliError::PoissonOutOfRange { nu } => MaterialError::Poisson { nu },
-            ModuliError::NotPositive { value, .. } => MaterialError::Young { value },
+            ModuliError::NotPositive { value, .. } | ModuliError::NotFinite { value, .. } => {
+                MaterialError::Young { value }
+            }
         })?;
         // The only refusal of the N–T split for constants of an isotropic
         // tensor is C_T < 0, i.e. ν > 1/4: name the ν given.

@@ -11,6 +11,7 @@ use mohr_core::elasticity::moduli::VolumetricDeviatoricTangential as Vdt;
 use mohr_core::microplane::elastic::{
     VdtForm, analytic, analytic_vdt, homogenize, homogenize_directional, homogenize_vdt, stress,
 };
+use mohr_core::plasticity::LawError;
 use mohr_core::tensor::fabric::rule_points;
 use mohr_core::tensor::mandel::{Dim, MandelDim, MandelMatrix, MandelVector};
 use mohr_core::{Isotropic, Material, MaterialError, ModuliError, NormalTangential, SplitError};
@@ -132,6 +133,41 @@ fn out_of_range_poisson_ratio_points_to_the_vdt_split() {
     assert_eq!(err, MaterialError::PoissonOutsideSplit { nu: 0.3 });
     assert_eq!(err.field(), "poisson");
     assert!(err.to_string().contains("V–D–T"), "{err}");
+    // …without suggesting that the plastic law (`mohr drive`) takes that split.
+    assert!(
+        err.to_string().contains("give ν ≤ 1/4")
+            && err.to_string().contains("the plastic law does not"),
+        "{err}"
+    );
+    // E = 1e300 is a matter of units, named as such (the driver blamed the
+    // material's strength after its norms overflowed).
+    for e in [1e300, 1e-300] {
+        let err = Material::new(e, 0.2, 30.0)
+            .law()
+            .expect_err("E out of range");
+        assert!(
+            matches!(err, MaterialError::YoungRange { value, .. } if value == e),
+            "{err:?}"
+        );
+        assert_eq!(err.field(), "young");
+        assert!(err.to_string().contains("1e-150 ≤ E ≤ 1e150"), "{err}");
+    }
+    Material::new(1e150, 0.2, 30.0)
+        .law()
+        .expect("the largest E");
+    // The hardening bound of a material is −C_T (the modulus of E, ν), not a contact's −k_T.
+    let err = Material::new(1.0, 0.2, 30.0)
+        .with_hardening(-10.0)
+        .law()
+        .expect_err("H < -C_T");
+    assert!(
+        matches!(err, MaterialError::Law(LawError::Hardening { .. })),
+        "{err:?}"
+    );
+    assert!(
+        err.to_string().contains("> -C_T = ") && !err.to_string().contains("k_T"),
+        "{err}"
+    );
     assert_eq!(
         Material::new(1.0, 0.5, 30.0).moduli(),
         Err(MaterialError::Poisson { nu: 0.5 })
@@ -146,7 +182,8 @@ fn out_of_range_poisson_ratio_points_to_the_vdt_split() {
         let c = Vdt::from_young_poisson(1.0, nu, 1.0).expect("in range");
         assert!(c.c_v > 0.0 && c.c_d > 0.0 && c.c_t > 0.0, "ν = {nu}: {c:?}");
     }
-    let err = Vdt::from_isotropic(&Isotropic::from_lame(1.0, -0.1), 1.0).expect_err("μ < 0");
+    let err = Vdt::from_isotropic(&Isotropic::from_lame(1.0, -0.1).expect("finite"), 1.0)
+        .expect_err("μ < 0");
     assert!(
         matches!(err, SplitError::PoissonOutsideVdt { lambda, mu, .. } if lambda == 1.0 && mu == -0.1),
         "{err:?}"
