@@ -16,20 +16,13 @@ use mohr_verify::markdown::table1_markdown_dim;
 use mohr_verify::{fig4_rows, table1_markdown};
 use std::fmt::Write as _;
 
-fn fail(reason: impl ToString) -> ReportError {
-    ReportError::Section {
-        section: "elastic",
-        reason: reason.to_string(),
-    }
-}
-
 /// Contact counts and seeds of the convergence study (fixed: deterministic).
 const SIZES: [usize; 4] = [100, 1_000, 10_000, 100_000];
 const SEEDS: u64 = 8;
 
 /// Fig. 4: $C_N/E$ and $C_T/E$ over $\nu$ (the point $\nu = -1$, where $C_T/E$ is infinite, is left out).
 fn fig4() -> Result<String, ReportError> {
-    let rows = fig4_rows().map_err(fail)?;
+    let rows = fig4_rows().map_err(|e| ReportError::section("elastic", e))?;
     let (mut cn, mut ct) = (Vec::new(), Vec::new());
     for row in &rows {
         let [nu, n, t] = row.to_f64();
@@ -54,7 +47,7 @@ fn fig4() -> Result<String, ReportError> {
             points: ct,
         },
     ];
-    line_plot(&axes, &series).map_err(fail)
+    line_plot(&axes, &series).map_err(|e| ReportError::section("elastic", e))
 }
 
 /// RMS over the seeds of $\|\mathcal C_N - \mathcal C_\infty\|/\|\mathcal C_\infty\|$ per size, and the
@@ -70,7 +63,9 @@ where
         radii: Radii::Equal(0.5),
         stiffness: ContactStiffness { k_n: 1.0, k_t: 0.3 },
     };
-    let c = study.run::<D, M>().map_err(fail)?;
+    let c = study
+        .run::<D, M>()
+        .map_err(|e| ReportError::section("elastic", e))?;
     Ok((c.points, c.slope))
 }
 
@@ -88,12 +83,12 @@ where
     let (r, volume) = (0.5, 1.0);
     let n = rule.len();
     let k = Packing::new(n, r, volume)
-        .map_err(fail)?
+        .map_err(|e| ReportError::section("elastic", e))?
         .from_microplane::<D>(c);
     let granular = Assembly::on_rule(rule_points(rule), r, volume, &k)
-        .map_err(fail)?
+        .map_err(|e| ReportError::section("elastic", e))?
         .voigt_tensor::<M>()
-        .ok_or_else(|| fail("a rule contact without stiffness"))?;
+        .ok_or_else(|| ReportError::section("elastic", "a rule contact without stiffness"))?;
     let microplane = homogenize::<D, M>(rule_points(rule), c);
     Ok((granular - microplane).norm() / microplane.norm())
 }
@@ -166,12 +161,15 @@ pub(super) fn add(report: &mut Report) -> Result<(), ReportError> {
     ];
     report.figures.push(Figure {
         name: "elastic-convergence.svg".into(),
-        svg: line_plot(&axes, &series).map_err(fail)?,
+        svg: line_plot(&axes, &series).map_err(|e| ReportError::section("elastic", e))?,
     });
 
-    let iso = Isotropic::from_young_poisson(30_000.0, 0.2).map_err(fail)?;
-    let c3 = NormalTangential::from_isotropic_in::<3>(&iso).map_err(fail)?;
-    let c2 = NormalTangential::from_isotropic_in::<2>(&iso).map_err(fail)?;
+    let iso = Isotropic::from_young_poisson(30_000.0, 0.2)
+        .map_err(|e| ReportError::section("elastic", e))?;
+    let c3 = NormalTangential::from_isotropic_in::<3>(&iso)
+        .map_err(|e| ReportError::section("elastic", e))?;
+    let c2 = NormalTangential::from_isotropic_in::<2>(&iso)
+        .map_err(|e| ReportError::section("elastic", e))?;
     body.push_str(
         "\n### Table 1, numerically: rule by rule\n\n\
          For every rule of the registry, an assembly with one contact per rule point \

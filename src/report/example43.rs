@@ -15,13 +15,6 @@ use mohr_verify::example43::{
 use mohr_verify::markdown::{table2_markdown, table2_markdown_dim};
 use std::fmt::Write as _;
 
-fn fail(reason: impl ToString) -> ReportError {
-    ReportError::Section {
-        section: "example43",
-        reason: reason.to_string(),
-    }
-}
-
 /// Relative size below which a computed value is rounding (sums of a few
 /// hundred terms of size one in double precision: $\sim 10^{-14}$ at most).
 const ROUNDING: f64 = 1e-12;
@@ -94,7 +87,7 @@ fn curves(ex: &Example43) -> Result<Vec<Figure>, ReportError> {
                 },
                 &uni,
             )
-            .map_err(fail)?,
+            .map_err(|e| ReportError::section("example43", e))?,
         },
         Figure {
             name: "fig43-shear-curves.svg".into(),
@@ -107,7 +100,7 @@ fn curves(ex: &Example43) -> Result<Vec<Figure>, ReportError> {
                 },
                 &shear,
             )
-            .map_err(fail)?,
+            .map_err(|e| ReportError::section("example43", e))?,
         },
     ])
 }
@@ -145,7 +138,7 @@ fn distributions(ex: &Example43) -> Result<Vec<Figure>, ReportError> {
                     ),
                     &series,
                 )
-                .map_err(fail)?,
+                .map_err(|e| ReportError::section("example43", e))?,
             });
         }
         let Some(c) = ex.cases(problem).last() else {
@@ -166,7 +159,7 @@ fn distributions(ex: &Example43) -> Result<Vec<Figure>, ReportError> {
                 ),
                 &[panel(Measure::Sliding), panel(Measure::Opening)],
             )
-            .map_err(fail)?,
+            .map_err(|e| ReportError::section("example43", e))?,
         });
     }
     Ok(figures)
@@ -277,7 +270,7 @@ fn principal(ex: &Example43, body: &mut String) {
 
 /// The same statistics on [`FINE_RULE`]: is [`RULE`] fine enough?
 fn rule_check(ex: &Example43, body: &mut String) -> Result<(), ReportError> {
-    let fine = Example43::run_on(FINE_RULE).map_err(fail)?;
+    let fine = Example43::run_on(FINE_RULE).map_err(|e| ReportError::section("example43", e))?;
     let _ = write!(
         body,
         "\nIs `{RULE}` fine enough? The same runs on `{FINE_RULE}` ({} directions): largest \
@@ -353,7 +346,7 @@ fn table2(body: &mut String) {
 }
 
 pub(super) fn add(report: &mut Report) -> Result<(), ReportError> {
-    let ex = Example43::run().map_err(fail)?;
+    let ex = Example43::run().map_err(|e| ReportError::section("example43", e))?;
     let mut body = String::new();
     let _ = write!(
         body,
@@ -380,7 +373,7 @@ pub(super) fn add(report: &mut Report) -> Result<(), ReportError> {
         let s = &ex.cases[POISSON.len() + k];
         let (ul, sl) = (u.history.records.last(), s.history.records.last());
         let (Some(ul), Some(sl)) = (ul, sl) else {
-            return Err(fail("a run has no steps"));
+            return Err(ReportError::section("example43", "a run has no steps"));
         };
         worst = worst
             .max(non_proportionality(u))

@@ -7,13 +7,6 @@ use mohr_quadrature::registry;
 use mohr_verify::{check_fabric, fabric_coefficients};
 use std::fmt::Write as _;
 
-fn fail(reason: impl ToString) -> ReportError {
-    ReportError::Section {
-        section: "fabric",
-        reason: reason.to_string(),
-    }
-}
-
 /// Rules used for the numeric check: one coarse and one fine per family.
 const SPHERE_RULES: &[&str] = &[
     "lebedev:5",
@@ -62,7 +55,7 @@ pub(super) fn add(report: &mut Report) -> Result<(), ReportError> {
          | D | identity | derived | target | status |\n|---|---|---|---|---|\n",
     );
     for dim in [2, 3] {
-        let c = fabric_coefficients(dim).map_err(fail)?;
+        let c = fabric_coefficients(dim).map_err(|e| ReportError::section("fabric", e))?;
         for check in &c.checks {
             let line = check.to_string();
             let (derived, target) = split_check(&line);
@@ -84,7 +77,7 @@ pub(super) fn add(report: &mut Report) -> Result<(), ReportError> {
          | D | rule | points | max deviation (verify) | relative distance (core, Mandel) |\n|---|---|---|---|---|\n",
     );
     for name in CIRCLE_RULES {
-        let rule = registry::circle(name).map_err(fail)?;
+        let rule = registry::circle(name).map_err(|e| ReportError::section("fabric", e))?;
         let pts = || rule.iter().map(|(p, w)| (*p, w));
         let _ = writeln!(
             body,
@@ -95,7 +88,7 @@ pub(super) fn add(report: &mut Report) -> Result<(), ReportError> {
         );
     }
     for name in SPHERE_RULES {
-        let rule = registry::sphere(name).map_err(fail)?;
+        let rule = registry::sphere(name).map_err(|e| ReportError::section("fabric", e))?;
         let pts = || rule.iter().map(|(p, w)| (*p, w));
         let _ = writeln!(
             body,

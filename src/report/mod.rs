@@ -48,6 +48,16 @@ pub enum ReportError {
     },
 }
 
+impl ReportError {
+    /// The failure of section `section` for `reason`.
+    pub fn section(section: &'static str, reason: impl ToString) -> Self {
+        Self::Section {
+            section,
+            reason: reason.to_string(),
+        }
+    }
+}
+
 /// One section of the report: a title and its Markdown body.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Section {

@@ -50,13 +50,6 @@ pub(crate) fn registry_rows(table: &[RuleInfo]) -> Vec<[String; 6]> {
         .collect()
 }
 
-fn fail(reason: impl ToString) -> ReportError {
-    ReportError::Section {
-        section: "quadrature",
-        reason: reason.to_string(),
-    }
-}
-
 /// The exact $\langle\mathbf N\otimes\mathbf N\rangle$ and the analytic elastic tensor
 /// $D\langle C_N\mathbf N\otimes\mathbf N + C_T\mathbf T^T\cdot\mathbf T\rangle$ (eqs. 7, 47) in
 /// Mandel form, from the exact layer, and the moduli $(C_N, C_T)$.
@@ -78,10 +71,20 @@ where
         let c = Tensor4::<D>::from_fn(|i, j, k, l| t[((i * D + j) * D + k) * D + l]);
         from_tensor4::<D, M>(&c)
     };
-    let nn = mandel(mean_nn(D).map_err(fail)?.to_f64());
-    let tt = mandel(mean_tt(D).map_err(fail)?.to_f64());
-    let iso = Isotropic::from_young_poisson(YOUNG, POISSON).map_err(fail)?;
-    let moduli = NormalTangential::from_isotropic(&iso).map_err(fail)?;
+    let nn = mandel(
+        mean_nn(D)
+            .map_err(|e| ReportError::section("quadrature", e))?
+            .to_f64(),
+    );
+    let tt = mandel(
+        mean_tt(D)
+            .map_err(|e| ReportError::section("quadrature", e))?
+            .to_f64(),
+    );
+    let iso = Isotropic::from_young_poisson(YOUNG, POISSON)
+        .map_err(|e| ReportError::section("quadrature", e))?;
+    let moduli = NormalTangential::from_isotropic(&iso)
+        .map_err(|e| ReportError::section("quadrature", e))?;
     Ok(Reference {
         nn,
         elastic: microplane_tensor::<D, M>(&moduli, &nn, &tt),
@@ -130,13 +133,17 @@ const SEED: u64 = 7;
 fn convergence() -> Result<(Vec<Series>, Vec<Series>), ReportError> {
     let (r3, r2) = (reference::<3, 6>()?, reference::<2, 3>()?);
     // The analytic D = 3 tensor is eq. 41's isotropic one: a check of the exact layer.
-    let iso = Isotropic::from_young_poisson(YOUNG, POISSON).map_err(fail)?;
+    let iso = Isotropic::from_young_poisson(YOUNG, POISSON)
+        .map_err(|e| ReportError::section("quadrature", e))?;
     let analytic = iso.mandel::<3, 6>();
     let distance = (r3.elastic - analytic).norm() / analytic.norm();
     if distance > 1e-15 {
-        return Err(fail(format!(
-            "D⟨C_N N⊗N + C_T TᵀT⟩ is {distance:e} from the isotropic tensor of E = 1, ν = 0.2"
-        )));
+        return Err(ReportError::section(
+            "quadrature",
+            format!(
+                "D⟨C_N N⊗N + C_T TᵀT⟩ is {distance:e} from the isotropic tensor of E = 1, ν = 0.2"
+            ),
+        ));
     }
     type Rules = Vec<Result<Cow<'static, Rule<3>>, QuadratureError>>;
     let sphere_family = |family: &str| -> Rules {
@@ -182,7 +189,10 @@ fn convergence() -> Result<(Vec<Series>, Vec<Series>), ReportError> {
     for (label, rules) in families {
         let mut rows = Vec::new();
         for rule in rules {
-            rows.push(errors::<3, 6>(&*rule.map_err(fail)?, &r3));
+            rows.push(errors::<3, 6>(
+                &*rule.map_err(|e| ReportError::section("quadrature", e))?,
+                &r3,
+            ));
         }
         rows.sort_by(|a, b| a.0.total_cmp(&b.0));
         push(format!("{label} (S²)"), rows);
@@ -207,13 +217,16 @@ fn markdown_table(body: &mut String, title: &str, table: &[RuleInfo]) {
 
 /// The 37- and 61-direction findings, from the metadata and the errors $e_l$.
 fn findings(body: &mut String) -> Result<(), ReportError> {
-    let b37 = sphere("bazant-oh:37").map_err(fail)?;
+    let b37 = sphere("bazant-oh:37").map_err(|e| ReportError::section("quadrature", e))?;
     let c37 = Certificate::sphere(&b37);
     let p = c37
         .claimed
-        .ok_or_else(|| fail("bazant-oh:37 has no degree"))? as usize;
-    let moment = sphere_moment(&[12, 0, 0]).map_err(fail)?;
-    let exact12: f64 = round_significant(&moment, 17).parse().map_err(fail)?;
+        .ok_or_else(|| ReportError::section("quadrature", "bazant-oh:37 has no degree"))?
+        as usize;
+    let moment = sphere_moment(&[12, 0, 0]).map_err(|e| ReportError::section("quadrature", e))?;
+    let exact12: f64 = round_significant(&moment, 17)
+        .parse()
+        .map_err(|e| ReportError::section("quadrature", e))?;
     let x12 = (b37.integrate(|n| n[0].powi(12)) - exact12).abs();
     let _ = writeln!(
         body,
@@ -228,14 +241,19 @@ fn findings(body: &mut String) -> Result<(), ReportError> {
         tex(c37.errors[p + 1]),
         tex(x12),
     );
-    let published = sphere("icosahedral:61:as_published").map_err(fail)?;
-    let resolved = sphere("icosahedral:61").map_err(fail)?;
+    let published =
+        sphere("icosahedral:61:as_published").map_err(|e| ReportError::section("quadrature", e))?;
+    let resolved = sphere("icosahedral:61").map_err(|e| ReportError::section("quadrature", e))?;
     let (cp, cr) = (
         Certificate::sphere(&published),
         Certificate::sphere(&resolved),
     );
-    let pp = cp.claimed.ok_or_else(|| fail("no degree"))? as usize;
-    let pr = cr.claimed.ok_or_else(|| fail("no degree"))? as usize;
+    let pp = cp
+        .claimed
+        .ok_or_else(|| ReportError::section("quadrature", "no degree"))? as usize;
+    let pr = cr
+        .claimed
+        .ok_or_else(|| ReportError::section("quadrature", "no degree"))? as usize;
     let r3 = reference::<3, 6>()?;
     let _ = writeln!(
         body,
@@ -275,14 +293,14 @@ fn tex(x: f64) -> String {
 /// $\max_{1\le l\le p} e_l$ of the claimed degree $p$.
 fn max_exact(c: &Certificate) -> Result<f64, ReportError> {
     c.max_exact_error()
-        .ok_or_else(|| fail(format!("{} has no degree", c.name)))
+        .ok_or_else(|| ReportError::section("quadrature", format!("{} has no degree", c.name)))
 }
 
 /// The 21-direction rules on the upper hemisphere (the paper's Fig. 8).
 fn fig8() -> Result<String, ReportError> {
     let mut panels = Vec::new();
     for name in ["bazant-oh:21", "icosahedral:21"] {
-        let rule = sphere(name).map_err(fail)?;
+        let rule = sphere(name).map_err(|e| ReportError::section("quadrature", e))?;
         panels.push(Hemisphere {
             title: format!("{name} ({} directions)", rule.len() / 2),
             points: rule.points().to_vec(),
@@ -292,7 +310,7 @@ fn fig8() -> Result<String, ReportError> {
         "The 21-direction rules: Lambert equal-area view from +z",
         &panels,
     )
-    .map_err(fail)
+    .map_err(|e| ReportError::section("quadrature", e))
 }
 
 pub(super) fn add(report: &mut Report) -> Result<(), ReportError> {
@@ -319,7 +337,7 @@ pub(super) fn add(report: &mut Report) -> Result<(), ReportError> {
         },
         &nn,
     )
-    .map_err(fail)?;
+    .map_err(|e| ReportError::section("quadrature", e))?;
     let c_svg = plot::line_plot(
         &Axes {
             title: "Error of the elastic microplane tensor (eq. 47), E = 1, ν = 0.2".into(),
@@ -329,7 +347,7 @@ pub(super) fn add(report: &mut Report) -> Result<(), ReportError> {
         },
         &elastic,
     )
-    .map_err(fail)?;
+    .map_err(|e| ReportError::section("quadrature", e))?;
     let _ = writeln!(
         body,
         "Convergence with the number of directions: the relative Frobenius distance of \

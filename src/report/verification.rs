@@ -16,13 +16,6 @@ use mohr_verify::evidence::tangent::{
 };
 use std::fmt::Write as _;
 
-fn fail(reason: impl ToString) -> ReportError {
-    ReportError::Section {
-        section: "verification",
-        reason: reason.to_string(),
-    }
-}
-
 /// Relative size below which a figure is rounding (a few hundred roundings
 /// of O(1) data in double precision): printed as a bound, not as digits.
 const ROUNDING: f64 = 1e-13;
@@ -94,7 +87,7 @@ fn tangents(body: &mut String) -> Result<(), ReportError> {
          that leaves directions elastic, sliding and open at once.\n\n\
          | case | elastic / sliding / open | error | status |\n|---|---|---|---|\n",
     );
-    for c in fd_cases().map_err(fail)? {
+    for c in fd_cases().map_err(|e| ReportError::section("verification", e))? {
         let [el, sl, op] = c.value.branches;
         let _ = writeln!(
             body,
@@ -113,7 +106,7 @@ fn tangents(body: &mut String) -> Result<(), ReportError> {
          eqs. 51, 62), visibly not when it is not ($\\mu_N = 0$, eqs. 52, 63).\n\n\
          | case | algorithmic | continuum | status |\n|---|---|---|---|\n",
     );
-    for c in symmetry_cases().map_err(fail)? {
+    for c in symmetry_cases().map_err(|e| ReportError::section("verification", e))? {
         let s = &c.value;
         let _ = writeln!(
             body,
@@ -142,7 +135,7 @@ fn tangents(body: &mut String) -> Result<(), ReportError> {
          (see `docs/corrections.md`).\n\n\
          | case | derived | printed | printed vs derivedᵀ | status |\n|---|---|---|---|---|\n",
     );
-    for c in zero_step_cases().map_err(fail)? {
+    for c in zero_step_cases().map_err(|e| ReportError::section("verification", e))? {
         let z = &c.value;
         let _ = writeln!(
             body,
@@ -191,22 +184,23 @@ fn newton(body: &mut String) -> Result<(), ReportError> {
          | case | plastic steps | residuals of step k | order at k | lowest order | most iterations | status |\n\
          |---|---|---|---|---|---|---|\n"
     );
-    for c in newton_cases().map_err(fail)? {
+    for c in newton_cases().map_err(|e| ReportError::section("verification", e))? {
         let steps = &c.value;
-        let first = steps
-            .iter()
-            .find(|s| s.order.is_some())
-            .ok_or_else(|| fail("no plastic step shows an order"))?;
+        let first = steps.iter().find(|s| s.order.is_some()).ok_or_else(|| {
+            ReportError::section("verification", "no plastic step shows an order")
+        })?;
         let orders: Vec<&Measurement> = steps.iter().filter_map(|s| s.order.as_ref()).collect();
         let lowest = orders
             .iter()
             .min_by(|a, b| a.value.total_cmp(&b.value))
-            .ok_or_else(|| fail("no plastic step shows an order"))?;
+            .ok_or_else(|| {
+                ReportError::section("verification", "no plastic step shows an order")
+            })?;
         let most = steps
             .iter()
             .map(|s| s.iterations)
             .max()
-            .ok_or_else(|| fail("no plastic step"))?;
+            .ok_or_else(|| ReportError::section("verification", "no plastic step"))?;
         let all = orders.iter().copied();
         let _ = writeln!(
             body,
@@ -243,7 +237,7 @@ fn table2(body: &mut String) -> Result<(), ReportError> {
          | case | stress | tangent | γ | steps with other branches | status |\n\
          |---|---|---|---|---|---|\n",
     );
-    for c in table2_cases().map_err(fail)? {
+    for c in table2_cases().map_err(|e| ReportError::section("verification", e))? {
         let t = &c.value;
         let _ = writeln!(
             body,
@@ -275,7 +269,7 @@ fn kuhn_tucker(body: &mut String) -> Result<(), ReportError> {
          largest $|\\Phi|$ where $\\Delta\\gamma > 0$ (consistency, $\\Phi\\,\\Delta\\gamma = 0$).\n\n\
          | case | max Φ | min Δγ | max \\|Φ\\| with Δγ > 0 | status |\n|---|---|---|---|---|\n",
     );
-    for c in kuhn_tucker_cases().map_err(fail)? {
+    for c in kuhn_tucker_cases().map_err(|e| ReportError::section("verification", e))? {
         let k = &c.value;
         let _ = writeln!(
             body,
