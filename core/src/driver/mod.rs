@@ -28,12 +28,16 @@
 mod distribution;
 mod history;
 mod newton;
+mod options;
 mod path;
+mod scale;
 
 pub use distribution::{Distribution, DistributionError, Measure, Peak, angle_to_axis};
 pub use history::{History, Record};
-pub use newton::{DriveError, Observer, Options, OptionsError, Sink, drive, stream, stress_scale};
+pub use newton::{DriveError, Observer, Sink, drive, stream};
+pub use options::{Options, OptionsError};
 pub use path::{LoadPath, PathError, Resolved, Segment, standard};
+pub use scale::stress_scale;
 
 #[doc(no_inline)]
 pub use crate::plasticity::Model;

@@ -24,83 +24,17 @@
 //! (a mean tension on a cohesionless material).
 
 use super::history::{History, Record};
+use super::options::{Options, OptionsError};
 use super::path::{LoadPath, PathError, Resolved};
+use super::scale::{least_stiffness, path_scale};
 use crate::plasticity::{Model, State};
 use crate::tensor::mandel::{Dim, MandelDim, MandelMatrix, MandelVector};
 use nalgebra::{Const, DMatrix, DVector, DimMin, SMatrix, SVector};
 use std::ops::ControlFlow;
 use thiserror::Error;
 
-/// Controls of the Newton iteration.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Options {
-    /// Convergence when the residual on the stress-controlled components,
-    /// $\lVert\mathbf r\rVert_\infty$, is at most `tolerance` times each of two stress
-    /// scales: the path's [`stress_scale`] $S$ (fixed: the largest prescribed
-    /// stress and the smallest elastic stiffness times the largest prescribed
-    /// strain), and the current state's $\max(\lVert\boldsymbol\sigma\rVert_\infty, |\text{prescribed}|,
-    /// \max|\mathcal C^{el}|\,\lVert\boldsymbol\varepsilon\rVert_\infty)$. A finite number in $(0, 1)$.
-    pub tolerance: f64,
-    /// Newton iterations allowed per (sub-)step, 1 to [`Options::MAX_ITERATIONS`].
-    pub max_iterations: usize,
-    /// Halvings allowed per step (at most $2^{\text{max\_cuts}}$ sub-steps), at most
-    /// [`Options::MAX_CUTS`].
-    pub max_cuts: u32,
-}
-
-impl Options {
-    /// The most Newton iterations per (sub-)step [`Options::check`] accepts.
-    pub const MAX_ITERATIONS: usize = 10_000;
-    /// The most halvings per step [`Options::check`] accepts: $2^{30}$ sub-steps.
-    pub const MAX_CUTS: u32 = 30;
-
-    /// Checks that the options can be used.
-    ///
-    /// # Errors
-    /// [`OptionsError`] naming the field out of its range.
-    pub fn check(&self) -> Result<(), OptionsError> {
-        if !(self.tolerance > 0.0 && self.tolerance < 1.0) {
-            return Err(OptionsError::Tolerance(self.tolerance));
-        }
-        if self.max_iterations == 0 || self.max_iterations > Self::MAX_ITERATIONS {
-            return Err(OptionsError::Iterations(self.max_iterations));
-        }
-        if self.max_cuts > Self::MAX_CUTS {
-            return Err(OptionsError::Cuts(self.max_cuts));
-        }
-        Ok(())
-    }
-}
-
-/// [`Options`] that cannot be used.
-#[derive(Debug, Clone, Copy, PartialEq, Error)]
-pub enum OptionsError {
-    /// A tolerance that is not a number in $(0, 1)$.
-    #[error("Options::tolerance is {0}; give a number between 0 and 1 (exclusive), e.g. 1e-10")]
-    Tolerance(f64),
-    /// No iterations allowed, or more than [`Options::MAX_ITERATIONS`].
-    #[error(
-        "Options::max_iterations is {0}; give 1 to {max} (Newton converges in a few when it converges)",
-        max = Options::MAX_ITERATIONS
-    )]
-    Iterations(usize),
-    /// More halvings than [`Options::MAX_CUTS`].
-    #[error(
-        "Options::max_cuts is {0}; give at most {max} (2^{max} sub-steps per step)",
-        max = Options::MAX_CUTS
-    )]
-    Cuts(u32),
-}
-
-impl Default for Options {
-    fn default() -> Self {
-        Self {
-            tolerance: 1e-10,
-            max_iterations: 25,
-            max_cuts: 8,
-        }
-    }
-}
+#[cfg(doc)]
+use super::stress_scale;
 
 /// Why a path could not be driven to its end.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -254,34 +188,6 @@ where
     Err(best)
 }
 
-/// [`stress_scale`] of resolved `segments`, `stiffness` being the smallest
-/// eigenvalue of the elastic tangent.
-fn path_scale<const M: usize>(segments: &[Resolved<M>], stiffness: f64) -> f64 {
-    let (mut stress, mut strain) = (0.0f64, 0.0f64);
-    for seg in segments {
-        for a in 0..M {
-            let v = seg.target[a].abs();
-            if seg.stress_controlled[a] {
-                stress = stress.max(v);
-            } else {
-                strain = strain.max(v);
-            }
-        }
-    }
-    stress.max(stiffness.max(0.0) * strain)
-}
-
-/// The smallest eigenvalue of the model's elastic tangent: the least stress
-/// per unit strain the material point answers with.
-fn least_stiffness<const D: usize, const M: usize>(model: &Model<D, M>) -> f64
-where
-    Dim<D>: MandelDim<M>,
-{
-    DMatrix::from_column_slice(M, M, model.elastic_tangent().as_slice())
-        .symmetric_eigenvalues()
-        .min()
-}
-
 /// The driver's material point between steps: the committed per-direction
 /// state with its strain and stress, and the scratch every step reuses.
 struct Point<const D: usize, const M: usize> {
@@ -399,25 +305,6 @@ pub type Observer<'a, const D: usize, const M: usize> = &'a mut dyn FnMut(&Recor
 /// the run (with [`DriveError::Stopped`]).
 pub type Sink<'a, const D: usize, const M: usize> =
     &'a mut dyn FnMut(&Record<M>, &State<D>) -> ControlFlow<()>;
-
-/// The stress scale $S$ of [`Options::tolerance`] for `path` on `model`: the
-/// largest prescribed stress and the smallest eigenvalue of the elastic
-/// tangent times the largest prescribed strain (Mandel components, over all
-/// segments). It depends on the material and the path, never on the
-/// solution: on `Ok` of [`drive`] every stress-controlled component is met
-/// to `tolerance` × $S$.
-///
-/// # Errors
-/// [`PathError`] for an invalid path.
-pub fn stress_scale<const D: usize, const M: usize>(
-    model: &Model<D, M>,
-    path: &LoadPath,
-) -> Result<f64, PathError>
-where
-    Dim<D>: MandelDim<M>,
-{
-    Ok(path_scale(&path.resolve::<D, M>()?, least_stiffness(model)))
-}
 
 /// Runs `path` on `model` from the virgin state, handing each converged step
 /// to `sink` as it converges instead of keeping it: memory stays bounded
