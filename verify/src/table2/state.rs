@@ -5,6 +5,7 @@ use mohr_core::plasticity::Flow;
 use num_rational::BigRational;
 
 use super::scalar::{Scalar, q};
+
 #[cfg(doc)]
 use super::StateCheck;
 
