@@ -10,3 +10,4 @@ mod identities;
 mod microplane_elastic;
 mod plasticity;
 mod plasticity_reference;
+mod robustness;
