@@ -89,7 +89,7 @@ pub enum Volume {
 impl Volume {
     /// The checked number $V$ of [`Volume::Given`].
     pub(crate) fn checked(value: f64, source: &str) -> Result<f64, DemError> {
-        if value > 0.0 && value.is_finite() {
+        if value > 0.0 && value.is_normal() {
             Ok(value)
         } else {
             Err(DemError::new(

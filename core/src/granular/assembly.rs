@@ -185,12 +185,12 @@ impl<const D: usize> Assembly<D> {
     /// An assembly of `contacts` in the volume `volume`.
     ///
     /// # Errors
-    /// [`GranularError::NoContacts`], [`GranularError::BadVolume`] unless $0 < V < \infty$.
+    /// [`GranularError::NoContacts`], [`GranularError::BadVolume`] unless $V$ is a positive normal number ($2.2\cdot10^{-308} \le V < \infty$).
     pub fn new(contacts: Vec<Contact<D>>, volume: f64) -> Result<Self, GranularError> {
         if contacts.is_empty() {
             return Err(GranularError::NoContacts);
         }
-        if !(volume > 0.0 && volume.is_finite()) {
+        if !(volume > 0.0 && volume.is_normal()) {
             return Err(GranularError::BadVolume { volume });
         }
         let id_particles = distinct_ids(&contacts);

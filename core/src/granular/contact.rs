@@ -29,9 +29,10 @@ pub enum GranularError {
         /// The value given.
         value: f64,
     },
-    /// A volume that is not positive.
+    /// A volume that is not a positive normal number (zero, negative,
+    /// subnormal — its reciprocal, the $1/V$ of eq. 12, overflows — infinite or NaN).
     #[error(
-        "volume V = {volume} must be positive and finite; give the volume of the assembly (the area in 2-D) or its periodic cell"
+        "volume V = {volume} must be positive, finite and at least 2.2250738585072014e-308 (below, 1/V of eq. 12 overflows); give the volume of the assembly (the area in 2-D) or its periodic cell"
     )]
     BadVolume {
         /// The value given.

@@ -59,7 +59,7 @@ impl Packing {
                 value: radius,
             });
         }
-        if !(volume > 0.0 && volume.is_finite()) {
+        if !(volume > 0.0 && volume.is_normal()) {
             return Err(GranularError::BadVolume { volume });
         }
         Ok(Self {

@@ -12,7 +12,7 @@
 
 use mohr_core::dem::{self, CellVectors, DemAssembly, Source, Volume};
 use mohr_core::driver::LoadPath;
-use mohr_core::granular::Assembly;
+use mohr_core::granular::{Assembly, GranularError};
 use mohr_core::plasticity::{Flow, Model3, State};
 use mohr_core::tensor::mandel::{MandelMatrix, MandelVector};
 use mohr_verify::evidence::cases;
@@ -375,7 +375,6 @@ proptest! {
 /// of eq. 12, Σ f ⊗ l / V, is −inf with a NaN skew ratio. The reader (or
 /// `Assembly::new`) must refuse a volume whose stress overflows, naming it.
 #[test]
-#[ignore = "issue 10: a finite volume whose stress overflows is accepted (mohr_core::dem / granular, slice I10b)"]
 fn tiny_volume_gives_a_finite_stress_or_an_error() {
     let text = fixture("tests/fixtures/dem/cubic-lattice.csv");
     let volume = Volume::Given {
@@ -387,11 +386,14 @@ fn tiny_volume_gives_a_finite_stress_or_an_error() {
         None::<Source<&[u8]>>,
         &volume,
     );
-    if let Ok(read) = read {
-        let DemAssembly::Three(a) = read.assembly else {
-            panic!("the cubic lattice is 3-D");
-        };
-        let s = a.stress().expect("forces are given");
-        assert!(finite2(&s.sym) && finite2(&s.full), "{s:?}");
-    }
+    // A subnormal volume is refused (its 1/V overflows), naming the value.
+    let err = read.err().expect("a subnormal volume is refused");
+    assert!(
+        matches!(
+            err.problem(),
+            mohr_core::dem::Problem::Granular(GranularError::BadVolume { volume })
+                if *volume == 7.792_312_990_599_005e-309
+        ),
+        "{err}"
+    );
 }
