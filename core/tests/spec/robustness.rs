@@ -387,7 +387,9 @@ fn tiny_volume_gives_a_finite_stress_or_an_error() {
         &volume,
     );
     // A subnormal volume is refused (its 1/V overflows), naming the value.
-    let err = read.err().expect("a subnormal volume is refused");
+    let Err(err) = read else {
+        panic!("a subnormal volume is refused");
+    };
     assert!(
         matches!(
             err.problem(),
