@@ -3,4 +3,7 @@
 //!
 #![doc = include_str!("doc.md")]
 
+pub mod directional;
 pub mod elastic;
+
+pub use directional::DirectionalModuli;
