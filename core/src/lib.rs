@@ -15,6 +15,7 @@
 //! | granular model | [`granular`] (contacts, assemblies, the continuum limit) | eqs. 1–25 |
 //! | microplane model | [`microplane`] | eqs. 26–47 |
 //! | elasto-plasticity | [`plasticity`] (both models as one), [`material`] (one constructor) | eqs. 48–68, Table 2 |
+//! | contact networks | [`network`] (weighted fabric, deviatoric expansion, binning, calibration) | eqs. 16, 47, issue 11 |
 //! | material point | [`driver`] (mixed control, Newton, post-processing) | §4.3 |
 //! | files (feature `io`, on by default) | `dem` (DEM contact CSV), `driver::LoadPath::{from_toml, from_json, to_toml}` | eq. 12 input |
 //!
@@ -46,6 +47,7 @@ pub mod elasticity;
 pub mod granular;
 pub mod material;
 pub mod microplane;
+pub mod network;
 pub mod plasticity;
 pub mod tensor;
 

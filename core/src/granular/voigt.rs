@@ -37,7 +37,7 @@ pub struct Homogenized<const D: usize, const M: usize> {
 
 /// The Mandel matrix of the minor-symmetric part of $\delta_{ik}B_{jl}$, i.e.
 /// $\mathbf E^T\mathbf E$ summed with the weights $\mathbf B = \sum_c k_T^c\mathbf l^c\otimes\mathbf l^c$.
-fn delta_b<const D: usize, const M: usize>(b: &MandelVector<M>) -> MandelMatrix<M>
+pub(crate) fn delta_b<const D: usize, const M: usize>(b: &MandelVector<M>) -> MandelMatrix<M>
 where
     Dim<D>: MandelDim<M>,
 {

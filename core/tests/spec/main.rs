@@ -8,6 +8,7 @@ mod equivalence;
 mod granular;
 mod identities;
 mod microplane_elastic;
+mod network;
 mod plasticity;
 mod plasticity_reference;
 mod robustness;
