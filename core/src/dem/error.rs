@@ -200,6 +200,16 @@ pub enum Problem {
         /// The dimension of the contacts.
         dim: usize,
     },
+    /// A contact normal `nx,ny[,nz]` that is not of unit length.
+    #[error(
+        "the contact normal has length {length}, not 1 within {tolerance:e}; give unit contact normals nx,ny[,nz] printed with at least 7 significant digits"
+    )]
+    NotUnitNormal {
+        /// Its length.
+        length: f64,
+        /// The tolerance, [`crate::network::fabric::NORMAL_TOLERANCE`].
+        tolerance: f64,
+    },
     /// A value the granular model refuses (zero-length branch, bad volume, degenerate cell, …).
     #[error(transparent)]
     Granular(#[from] GranularError),

@@ -35,12 +35,13 @@ pub(crate) struct Layout {
     pub stiffness: Option<[usize; 2]>,
     pub ids: Option<[usize; 2]>,
     pub radii: Option<[usize; 2]>,
+    pub normals: Option<[usize; 3]>,
     pub ignored: Vec<String>,
 }
 
-const KNOWN: [&str; 19] = [
+const KNOWN: [&str; 22] = [
     "lx", "ly", "lz", "fx", "fy", "fz", "fnx", "fny", "fnz", "ftx", "fty", "ftz", "kn", "kt",
-    "id1", "id2", "r1", "r2", "",
+    "id1", "id2", "r1", "r2", "nx", "ny", "nz", "",
 ];
 
 /// Column lookup by lower-cased name, refusing duplicates.
@@ -218,6 +219,7 @@ impl Layout {
             stiffness: names.pair("kn", "kt", "stiffnesses come in pairs kn,kt")?,
             ids,
             radii: names.pair("r1", "r2", "radii come in pairs r1,r2")?,
+            normals: names.vector("n", dim, "the contact normal is nx,ny[,nz]")?,
             ignored,
         })
     }

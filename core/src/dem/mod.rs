@@ -12,11 +12,19 @@
 //! | `fnx,fny[,fnz],ftx,fty[,ftz]` | the same force as normal + tangential parts (summed) | instead of `fx…` |
 //! | `kn,kt` | contact stiffnesses $k_N$, $k_T$ of eq. 8 | optional |
 //! | `id1,id2` | particle ids (non-negative integers) | optional; required with positions |
-//! | `r1,r2` | particle radii | optional |
+//! | `r1,r2` | particle radii, kept per contact ([`DemData::contact_radii`]) | optional |
+//! | `nx,ny[,nz]` | the contact normal (non-spherical particles), kept per contact ([`DemData::normals`]) | optional |
 //!
 //! A file without `z` columns is 2-D (discs, $V$ an area) and gives $D = 2$
 //! results; with them, $D = 3$. Other columns (overlaps, torques, …) are
 //! accepted, not used, and listed in [`DemData::ignored_columns`].
+//!
+//! **Contact normals.** With `nx,ny[,nz]` the contact directions of the
+//! network statistics ([`crate::network`]) are these normals, otherwise the
+//! branch directions; [`DemData::directions`] says which. Each normal must
+//! have unit length within [`NORMAL_TOLERANCE`] $= 10^{-6}$ (the rounding of 7
+//! printed digits is below it; a wrong column is far outside) and is stored
+//! normalised. The branch vectors stay those of `lx…` (eqs. 12, 16 use them).
 //!
 //! **Signs.** The CSV force is the force on particle 2. It is stored as such
 //! ([`Contact::with_force_on_particle2`]); the one conversion to mohr's
@@ -70,6 +78,9 @@ pub use header::{BranchSource, ForceColumns};
 pub use periodic::{CellVectors, Volume};
 
 use crate::granular::{Assembly, Contact, GranularError};
+use crate::network::fabric::{DirectionSource, NORMAL_TOLERANCE};
+use crate::network::{NetworkError, Summary};
+use crate::tensor::tensor2::Vector;
 use header::{Layout, Names};
 use periodic::{Positions, positions_header, read_positions};
 use row::Row;
@@ -132,6 +143,14 @@ pub struct DemData {
     pub ignored_columns: Vec<String>,
     /// Mean, smallest and largest particle radius over `r1,r2`, when given.
     pub radii: Option<[f64; 3]>,
+    /// The radii `[r1, r2]` of each contact, in row order, when given (kept
+    /// beside the contacts: [`Contact`] stays small for the homogenization loop).
+    pub contact_radii: Option<Vec<[f64; 2]>>,
+    /// The unit contact normals `nx,ny[,nz]`, $D$ components per contact in row
+    /// order, when given ([`DemData::normal_vectors`]).
+    pub normals: Option<Vec<f64>>,
+    /// Where the contact directions come from: the normals when given, else the branch vectors.
+    pub directions: DirectionSource,
 }
 
 impl DemData {
@@ -142,6 +161,43 @@ impl DemData {
             DemAssembly::Three(_) => 3,
         }
     }
+
+    /// The contact normals as vectors of dimension `D` (for
+    /// [`crate::network::Network::with_normals`]); `None` without normals or
+    /// when `D` is not the file's dimension.
+    pub fn normal_vectors<const D: usize>(&self) -> Option<Vec<Vector<D>>> {
+        let flat = self.normals.as_ref().filter(|_| self.dim() == D)?;
+        Some(
+            flat.chunks_exact(D)
+                .map(Vector::<D>::from_column_slice)
+                .collect(),
+        )
+    }
+
+    /// The distribution of the particle radii over the contact ends (each
+    /// contact gives $r_1$ and $r_2$, so a particle counts once per contact:
+    /// the contact-weighted radius distribution), with `bins` histogram bins;
+    /// `None` without `r1,r2`.
+    ///
+    /// # Errors
+    /// [`NetworkError::Empty`] for `bins = 0`.
+    pub fn radius_summary(&self, bins: usize) -> Option<Result<Summary, NetworkError>> {
+        let radii: Vec<f64> = self
+            .contact_radii
+            .as_ref()?
+            .iter()
+            .flatten()
+            .copied()
+            .collect();
+        Some(Summary::of(&radii, bins))
+    }
+}
+
+/// What [`build`] reads besides the assembly.
+struct Extras {
+    radii: Option<[f64; 3]>,
+    contact_radii: Option<Vec<[f64; 2]>>,
+    normals: Option<Vec<f64>>,
 }
 
 pub(crate) fn csv_error(file: &str, e: &csv::Error) -> DemError {
@@ -205,11 +261,16 @@ pub fn parse<R: Read, P: Read>(
     let pos = positions
         .as_mut()
         .map(|(n, h, _, r)| (n.as_str(), h.as_slice(), r));
-    let (assembly, radii) = match layout.dim {
+    let (assembly, extras) = match layout.dim {
         2 => build::<2, _, _>(&file, &layout, &mut reader, pos, volume)
             .map(|(a, r)| (DemAssembly::Two(a), r))?,
         _ => build::<3, _, _>(&file, &layout, &mut reader, pos, volume)
             .map(|(a, r)| (DemAssembly::Three(a), r))?,
+    };
+    let directions = if extras.normals.is_some() {
+        DirectionSource::ContactNormals
+    } else {
+        DirectionSource::Branch
     };
     Ok(DemData {
         assembly,
@@ -220,7 +281,10 @@ pub fn parse<R: Read, P: Read>(
         },
         forces: layout.force_form,
         ignored_columns: layout.ignored,
-        radii,
+        radii: extras.radii,
+        contact_radii: extras.contact_radii,
+        normals: extras.normals,
+        directions,
         file,
     })
 }
@@ -233,7 +297,7 @@ fn build<const D: usize, R: Read, P: Read>(
     reader: &mut csv::Reader<R>,
     positions: Option<PositionsReader<'_, P>>,
     volume: &Volume,
-) -> Result<(Assembly<D>, Option<[f64; 3]>), DemError> {
+) -> Result<(Assembly<D>, Extras), DemError> {
     let (cell, given) = match volume {
         Volume::Cell(v) => (Some(v.cell::<D>()?), f64::NAN),
         Volume::Given { value, source } => (None, Volume::checked(*value, source)?),
@@ -255,6 +319,8 @@ fn build<const D: usize, R: Read, P: Read>(
     let mut contacts = Vec::new();
     let mut seen = std::collections::HashMap::<([u64; 2], [u64; D]), u64>::new();
     let (mut r_sum, mut r_min, mut r_max) = (0.0, f64::INFINITY, 0.0_f64);
+    let mut contact_radii = layout.radii.map(|_| Vec::new());
+    let mut normals = layout.normals.map(|_| Vec::new());
     let mut rec = csv::ByteRecord::new();
     while reader
         .read_byte_record(&mut rec)
@@ -283,8 +349,9 @@ fn build<const D: usize, R: Read, P: Read>(
             seen.insert((pair, branch), row.line);
         }
         contacts.push(c);
-        if let Some([i, j]) = layout.radii {
-            for k in [i, j] {
+        if let (Some([i, j]), Some(out)) = (layout.radii, contact_radii.as_mut()) {
+            let mut pair = [0.0; 2];
+            for (slot, k) in pair.iter_mut().zip([i, j]) {
                 let r = row.number(k)?;
                 if r <= 0.0 {
                     let bad = GranularError::BadRadius {
@@ -294,7 +361,21 @@ fn build<const D: usize, R: Read, P: Read>(
                     return Err(DemError::new(row.at(k), bad));
                 }
                 (r_sum, r_min, r_max) = (r_sum + r, r_min.min(r), r_max.max(r));
+                *slot = r;
             }
+            out.push(pair);
+        }
+        if let (Some(idx), Some(out)) = (layout.normals, normals.as_mut()) {
+            let n = row.vector::<D>(&idx)?;
+            let length = n.norm();
+            if (length - 1.0).abs() > NORMAL_TOLERANCE {
+                let bad = Problem::NotUnitNormal {
+                    length,
+                    tolerance: NORMAL_TOLERANCE,
+                };
+                return Err(DemError::new(row.at(idx[0]), bad));
+            }
+            out.extend((n / length).iter());
         }
     }
     if contacts.is_empty() {
@@ -313,7 +394,12 @@ fn build<const D: usize, R: Read, P: Read>(
         Some(p) => assembly.with_particles(p.at.len()).map_err(whole)?,
         None => assembly,
     };
-    Ok((assembly, radii))
+    let extras = Extras {
+        radii,
+        contact_radii,
+        normals,
+    };
+    Ok((assembly, extras))
 }
 
 /// The contact of one row.

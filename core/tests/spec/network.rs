@@ -550,3 +550,69 @@ fn the_length_summary_has_the_textbook_quantiles() {
         .expect("values");
     assert_eq!(lengths.histogram.counts.iter().sum::<usize>(), 100);
 }
+
+fn read(csv: &str) -> Result<mohr_core::dem::DemData, mohr_core::dem::DemError> {
+    let volume = mohr_core::dem::Volume::Given {
+        value: 2.0,
+        source: "--volume".into(),
+    };
+    mohr_core::dem::parse(
+        mohr_core::dem::Source::new("normals.csv", csv.as_bytes()),
+        None::<mohr_core::dem::Source<&[u8]>>,
+        &volume,
+    )
+}
+
+#[test]
+fn the_reader_keeps_contact_normals_and_radii_beside_the_contacts() {
+    // The LMP fixture columns; normals printed to 7 digits (length 1 − 3e-8).
+    let csv = "id1,id2,r1,r2,lx,ly,lz,fx,fy,fz,kn,kt,nx,ny,nz\n\
+               1,2,0.5,1.0,1.5,0,0,1,0,0,10,5,0.6,0.8,0\n\
+               2,3,1.0,0.25,0,1.25,0,0,1,0,10,5,0,0.6,0.7999999\n";
+    let data = read(csv).expect("valid file");
+    assert_eq!(data.directions, DirectionSource::ContactNormals);
+    assert_eq!(data.contact_radii, Some(vec![[0.5, 1.0], [1.0, 0.25]]));
+    let normals = data.normal_vectors::<3>().expect("3-D normals");
+    assert!(data.normal_vectors::<2>().is_none());
+    assert!(normals.iter().all(|n| (n.norm() - 1.0).abs() <= 1e-15));
+    assert_eq!(normals[0], Vector::<3>::new(0.6, 0.8, 0.0));
+    let radii = data.radius_summary(2).expect("radii").expect("values");
+    assert_eq!((radii.count, radii.min, radii.max), (4, 0.25, 1.0));
+    let mohr_core::dem::DemAssembly::Three(a) = &data.assembly else {
+        panic!("3-D file")
+    };
+    let network = Network::new(a)
+        .expect("stiffnesses")
+        .with_normals(&normals)
+        .expect("unit normals");
+    assert_eq!(network.directions(), DirectionSource::ContactNormals);
+    // The normals, not the branch directions: F⁽²⁾_xy = (0.6·0.8 + 0)/2.
+    let f2 = network.fabric().count.moment(2).expect("order 2").clone();
+    assert!((f2.get(&[0, 1]).expect("index") - 0.24).abs() <= 1e-15);
+    // Without normal columns: branch directions.
+    let plain = read("lx,ly,kn,kt,r1,r2\n1,0,1,1,0.5,0.5\n").expect("valid file");
+    assert_eq!(plain.directions, DirectionSource::Branch);
+    assert_eq!(
+        (plain.normals, plain.contact_radii.map(|r| r.len())),
+        (None, Some(1))
+    );
+}
+
+#[test]
+fn the_reader_refuses_a_normal_that_is_not_unit() {
+    let err = read("lx,ly,nx,ny\n1,0,1,0\n0,1,0,1.00001\n").expect_err("not unit");
+    assert!(
+        matches!(err.problem(), mohr_core::dem::Problem::NotUnitNormal { .. }),
+        "{err}"
+    );
+    assert_eq!(err.location().line, Some(3));
+    assert_eq!(
+        err.location()
+            .column
+            .as_ref()
+            .and_then(|c| c.name.as_deref()),
+        Some("nx")
+    );
+    let err = read("lx,ly,nx,ny,nz\n1,0,1,0,0\n").expect_err("2-D with nz");
+    assert!(err.to_string().contains("nz"), "{err}");
+}
