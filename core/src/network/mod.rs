@@ -13,21 +13,26 @@
 //! | errors | [`error`] | |
 //!
 //! ```
-//! use mohr_core::granular::{Assembly, Contact};
+//! use mohr_core::granular::{ContactStiffness, Radii, RandomIsotropic};
 //! use mohr_core::network::{calibration, Network, Order};
-//! use mohr_core::Vector;
 //! use mohr_quadrature::sphere;
 //!
-//! let contacts = [[1.0, 0.2, 0.1], [0.1, 1.0, -0.3], [0.2, 0.3, 1.0], [1.0, 1.0, 0.5]]
-//!     .iter()
-//!     .map(|l| Contact::new(Vector::<3>::from(*l))?.with_stiffness(1.0, 0.5))
-//!     .collect::<Result<Vec<_>, _>>()?;
-//! let assembly = Assembly::new(contacts, 1.0)?;
-//! let fabric = Network::new(&assembly)?.fabric();
-//! // Order 4 on a rule of degree 4 + 4 = 8 or more: the model's tensor is eq. 16.
+//! let assembly = RandomIsotropic {
+//!     contacts: 500,
+//!     radii: Radii::Uniform { min: 0.5, max: 1.0 },
+//!     stiffness: ContactStiffness { k_n: 1.0, k_t: 0.4 },
+//!     volume: 500.0,
+//!     seed: 1,
+//! }
+//! .generate::<3>()?;
+//! let network = Network::new(&assembly)?;
+//! let fabric = network.fabric();
+//! // Order 4 on a rule of degree ≥ 4 + 4 (lebedev:9): the model's tensor is eq. 16.
 //! let rule = sphere("lebedev:9")?;
-//! let model = calibration::from_expansion(&fabric, Order::Four, &rule);
-//! # let _ = model;
+//! let moduli = calibration::from_expansion(&fabric, Order::Four, &rule)?;
+//! let model = calibration::model_voigt::<3, 6>(&moduli);
+//! let voigt = assembly.voigt_tensor::<6>().expect("every contact has stiffnesses");
+//! assert!((model - voigt).norm() <= 1e-12 * voigt.norm());
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
