@@ -3,8 +3,8 @@
 //! plastic [`Model`](crate::plasticity::Model) (which is built from them).
 //!
 //! With direction-dependent moduli the elastic tensor of eq. 47 becomes
-//! $\mathcal C = D\sum_c w_c\,[C_N(\mathbf n_c)\,\mathbf N_c\otimes\mathbf N_c
-//! + C_T(\mathbf n_c)\,\mathbf T_c^T\cdot\mathbf T_c]$, the weights $w_c$
+//! $\mathcal C = D\sum_c w_c\,[C_N(\mathbf n_c)\,\mathbf N_c\otimes\mathbf N_c +
+//! C_T(\mathbf n_c)\,\mathbf T_c^T\cdot\mathbf T_c]$, the weights $w_c$
 //! summing to one; isotropic moduli are the case $C_N$, $C_T$ constant.
 
 /// A rule direction with its own microplane moduli: unit normal

@@ -55,7 +55,7 @@
 //! transpose of the order printed in eqs. 58 and 68 (see
 //! `docs/corrections.md`).
 
-use super::law::Law;
+use super::law::{Law, Laws};
 use crate::tensor::tensor2::Vector;
 
 /// Which branch of the return map a direction took in its last step.
@@ -258,7 +258,7 @@ pub fn return_map<const D: usize>(
     gamma_n: f64,
 ) -> Response<D> {
     let col = |v: &Vector<D>| std::array::from_fn(|i| [v[i]]);
-    let tr = trial_lanes::<D, 1>(law, &[e_n], &col(e_t), &[pl_n], &col(pl_t), &[gamma_n]);
+    let tr = trial_lanes::<D, 1, Law>(law, 0, &[e_n], &col(e_t), &[pl_n], &col(pl_t), &[gamma_n]);
     return_from_trial(law, &tr.lane(0), pl_n, pl_t, gamma_n)
 }
 
@@ -294,20 +294,23 @@ impl<const D: usize, const L: usize> TrialLanes<D, L> {
     }
 }
 
-/// The first, branch-free part of [`return_map`] for `L` directions.
+/// The first, branch-free part of [`return_map`] for the `L` directions
+/// `c..c + L`, lane `l` obeying the law `laws.at(c + l)`.
 #[inline(always)]
-pub(crate) fn trial_lanes<const D: usize, const L: usize>(
-    law: &Law,
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn trial_lanes<const D: usize, const L: usize, S: Laws + ?Sized>(
+    laws: &S,
+    c: usize,
     e_n: &[f64; L],
     e_t: &[[f64; L]; D],
     pl_n: &[f64; L],
     pl_t: &[[f64; L]; D],
     gamma_n: &[f64; L],
 ) -> TrialLanes<D, L> {
-    let (k_n, k_t) = (law.k_n(), law.k_t());
-    let s_n = std::array::from_fn(|l| k_n * (e_n[l] - pl_n[l]));
+    let law = |l: usize| laws.at(c + l);
+    let s_n = std::array::from_fn(|l| law(l).k_n() * (e_n[l] - pl_n[l]));
     let s_t: [[f64; L]; D] =
-        std::array::from_fn(|i| std::array::from_fn(|l| (e_t[i][l] - pl_t[i][l]) * k_t));
+        std::array::from_fn(|i| std::array::from_fn(|l| (e_t[i][l] - pl_t[i][l]) * law(l).k_t()));
     let mut r2 = [0.0; L];
     for si in &s_t {
         for (x, s) in r2.iter_mut().zip(si) {
@@ -315,7 +318,7 @@ pub(crate) fn trial_lanes<const D: usize, const L: usize>(
         }
     }
     let r: [f64; L] = std::array::from_fn(|l| r2[l].sqrt());
-    let phi = std::array::from_fn(|l| law.yield_function(s_n[l], r[l], gamma_n[l]));
+    let phi = std::array::from_fn(|l| law(l).yield_function(s_n[l], r[l], gamma_n[l]));
     TrialLanes { s_n, s_t, r, phi }
 }
 

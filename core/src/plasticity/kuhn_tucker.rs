@@ -23,7 +23,6 @@ where
 {
     /// The Kuhn–Tucker conditions (eqs. 53, 64) of the step that produced `state` at strain `eps`.
     pub fn kuhn_tucker(&self, state: &State<D>, eps: &MandelVector<M>) -> KuhnTucker {
-        let law = &self.law;
         let mut kt = KuhnTucker {
             max_phi: f64::NEG_INFINITY,
             min_dgamma: f64::INFINITY,
@@ -31,6 +30,7 @@ where
         };
         let e = mandel::to_tensor2::<D, M>(eps);
         for (i, (n, &[a, _])) in self.dirs.iter().zip(&self.scale).enumerate() {
+            let law = self.law_of(i);
             let (e_n, e_t) = project(&e, n, a);
             let s_n = law.k_n() * (e_n - state.pl_n[i] - state.opening[i]);
             let s_t = law.k_t() * (e_t - state.pl_t[i]).norm();

@@ -177,6 +177,25 @@ impl Law {
         Ok(Self { h, ..self }.derive())
     }
 
+    /// The same friction, yield stress, hardening and flow rule with the
+    /// stiffnesses $(k_N, k_T)$ in place of this law's: the law of one
+    /// direction of an anisotropic model (eq. 60 with moduli
+    /// $C_N(\mathbf n_c)$, $C_T(\mathbf n_c)$), or of one contact with its own
+    /// stiffnesses (eq. 49). With this law's own stiffnesses it is this law,
+    /// bit for bit.
+    ///
+    /// # Errors
+    /// [`LawError::Stiffness`] unless $k_N, k_T > 0$ and finite,
+    /// [`LawError::Hardening`] unless $H > -k_T$ for the new $k_T$.
+    pub fn with_stiffnesses(self, k_n: f64, k_t: f64) -> Result<Self, LawError> {
+        Self {
+            k_n: stiffness("k_N", k_n)?,
+            k_t: stiffness("k_T", k_t)?,
+            ..self
+        }
+        .with_hardening(self.h)
+    }
+
     fn derive(self) -> Self {
         let h0 = self.k_t + self.tan_phi * self.k_n * self.mu_n();
         Self {
@@ -285,5 +304,29 @@ impl Law {
     #[inline]
     pub fn yield_function(&self, s_n: f64, s_t_norm: f64, gamma: f64) -> f64 {
         s_t_norm - self.tan_phi * compressive(s_n) - self.yield_at(gamma)
+    }
+}
+
+/// Where the update finds the law of direction `d`: one [`Law`] for every
+/// direction, or a slice with one per direction (an anisotropic model,
+/// [`super::Model::microplane_directional`], [`super::Model::from_network`]).
+/// The hot loop is generic over it, so that a model with one law runs the
+/// code it ran before the slice existed.
+pub(crate) trait Laws {
+    /// The law of direction `d`.
+    fn at(&self, d: usize) -> &Law;
+}
+
+impl Laws for Law {
+    #[inline(always)]
+    fn at(&self, _: usize) -> &Law {
+        self
+    }
+}
+
+impl Laws for [Law] {
+    #[inline(always)]
+    fn at(&self, d: usize) -> &Law {
+        &self[d]
     }
 }

@@ -13,6 +13,7 @@
 //! | eq. 58, 68: continuum tangent (factor order corrected) | [`Model::continuum_tangent`], [`FactorOrder`] |
 //! | — : algorithmic tangent of the return map | [`Model::stress_tangent`] |
 //! | — : the checked update (non-finite strain or result refused) | [`Model::try_stress`], [`Model::try_stress_tangent`], [`UpdateError`] |
+//! | eqs. 47, 60 with direction-dependent moduli $C_N(\mathbf n)$, $C_T(\mathbf n)$; eq. 16 with every contact's own $(k_N, k_T)$ | [`Model::microplane_directional`], [`Model::from_network`], [`Law::with_stiffnesses`] |
 //! | Table 2: both models are one | [`Model::microplane`], [`Model::assembly_on_rule`]; stiffnesses mapped by [`crate::granular::continuum::Packing::from_microplane`] |
 //!
 //! Tension positive throughout; the paper's compression-positive normal force

@@ -21,10 +21,12 @@
 //! continuum tangent in [`tangent`](super::tangent), the Kuhn–Tucker check in
 //! [`kuhn_tucker`](super::kuhn_tucker).
 
-use super::law::Law;
+use super::law::{Law, LawError};
 use super::state::State;
 use super::update::Lanes;
+use crate::granular::Assembly;
 use crate::granular::continuum::Packing;
+use crate::microplane::DirectionalModuli;
 use crate::tensor::mandel::{Dim, MandelDim, MandelMatrix, Projections};
 use crate::tensor::projection::normal_tangential_parts;
 use crate::tensor::tensor2::{Tensor2, Vector};
@@ -69,6 +71,24 @@ pub enum GeometryError {
         /// The tolerance $n\,\epsilon$.
         tolerance: f64,
     },
+    /// A direction whose own stiffnesses (an anisotropic model's moduli
+    /// $C_N(\mathbf n_c), C_T(\mathbf n_c)$, or a contact's $k_N, k_T$) do not
+    /// make a law with the model's friction, yield stress and hardening.
+    #[error("direction {index}: {error}")]
+    Moduli {
+        /// Its position.
+        index: usize,
+        /// What is wrong with its law.
+        error: LawError,
+    },
+    /// A contact of a network without stiffnesses ([`Model::from_network`]).
+    #[error(
+        "contact {index} has no stiffnesses k_N, k_T; give every contact its stiffnesses (the CSV columns k_n, k_t)"
+    )]
+    NoStiffness {
+        /// Its position in the assembly.
+        index: usize,
+    },
     /// A direction whose elastic stiffness $a_c b_c k$ (eqs. 16, 47) overflows.
     #[error(
         "the elastic stiffness a·b·k of direction {index} is {value}; the lengths, volume and stiffnesses are too far apart to give a finite tensor, rescale the units"
@@ -101,6 +121,10 @@ pub struct ContactGroup<const D: usize> {
 #[derive(Debug, Clone)]
 pub struct Model<const D: usize, const M: usize> {
     pub(super) law: Law,
+    /// The law of each direction, when the directions have their own
+    /// stiffnesses ([`Model::microplane_directional`], [`Model::from_network`]);
+    /// `None` when every direction obeys `law`.
+    pub(super) per_direction: Option<Box<[Law]>>,
     /// Unit directions $\mathbf n_c$, contiguous.
     pub(super) dirs: Vec<Vector<D>>,
     /// Kinematic scale $a_c$ and stress weight $b_c$ per direction.
@@ -133,22 +157,32 @@ impl<const D: usize, const M: usize> Model<D, M>
 where
     Dim<D>: MandelDim<M>,
 {
+    /// The model of the directions `dirs` (unit normal, $a_c$, $b_c$ and,
+    /// for every direction or for none, its own law).
     fn build(
         law: Law,
-        dirs: impl Iterator<Item = Result<(Vector<D>, f64, f64), GeometryError>>,
+        dirs: impl Iterator<Item = Result<Direction<D>, GeometryError>>,
     ) -> Result<Self, GeometryError> {
         let mut list = Vec::new();
         let mut scale = Vec::new();
+        let mut own = Vec::new();
         for d in dirs {
-            let (n, a, b) = d?;
-            list.push(n);
-            scale.push([a, b]);
+            let d = d?;
+            list.push(d.normal);
+            scale.push([d.a, d.b]);
+            own.extend(d.law);
         }
         if list.is_empty() {
             return Err(GeometryError::Empty);
         }
+        debug_assert!(own.is_empty() || own.len() == list.len());
+        let per_direction = (!own.is_empty()).then(|| own.into_boxed_slice());
         let mut elastic = MandelMatrix::<M>::zeros();
         for (index, (n, &[a, b])) in list.iter().zip(&scale).enumerate() {
+            let law = match &per_direction {
+                None => &law,
+                Some(laws) => &laws[index],
+            };
             let p = Projections::<D, M>::new(n);
             let w = a * b;
             for value in [w * law.k_n(), w * law.k_t()] {
@@ -167,6 +201,7 @@ where
         }
         Ok(Self {
             law,
+            per_direction,
             lanes: Lanes::new(&list, &scale),
             dirs: list,
             scale,
@@ -194,14 +229,61 @@ where
         points: impl IntoIterator<Item = (Vector<D>, f64)>,
         law: Law,
     ) -> Result<Self, GeometryError> {
+        Self::on_unit_sphere(law, points.into_iter().map(|(n, w)| (n.into(), w, None)))
+    }
+
+    /// Drucker–Prager microplanes with direction-dependent moduli (eqs.
+    /// 59–67 with $C_N(\mathbf n_c)$, $C_T(\mathbf n_c)$ in place of the
+    /// law's constants): direction $c$ obeys the law's friction, yield
+    /// stress, hardening and flow rule with its own moduli
+    /// ([`Law::with_stiffnesses`]), $a_c = 1$, $b_c = D w_c$, the weights
+    /// checked to sum to one as in [`Model::microplane`]. The elastic tensor
+    /// is eq. 47 with those moduli,
+    /// $$\mathcal C = D\sum_c w_c\,[C_N(\mathbf n_c)\,\mathbf N_c\otimes\mathbf N_c +
+    /// C_T(\mathbf n_c)\,\mathbf T_c^T\cdot\mathbf T_c],$$
+    /// and the return map of each direction is that of the
+    /// [kernel](super::kernel) with its own $(C_N, C_T)$, so the stress is
+    /// eq. 67 and the algorithmic tangent that of [`Model::stress_tangent`]
+    /// direction by direction. The law's own stiffnesses are not used
+    /// ([`Model::law`] still returns it; [`Model::law_of`] gives the law of a
+    /// direction). With every direction's moduli equal to the law's this
+    /// is [`Model::microplane`], bit for bit.
+    ///
+    /// # Errors
+    /// As [`Model::microplane`], and [`GeometryError::Moduli`] naming the
+    /// first direction whose moduli are not positive and finite or whose
+    /// $C_T$ is at most $-H$ ([`LawError`]).
+    pub fn microplane_directional(
+        points: impl IntoIterator<Item = DirectionalModuli<D>>,
+        law: Law,
+    ) -> Result<Self, GeometryError> {
+        Self::on_unit_sphere(
+            law,
+            points
+                .into_iter()
+                .map(|p| (p.normal, p.weight, Some((p.c_n, p.c_t)))),
+        )
+    }
+
+    /// Microplanes on the `(n, w)` pairs of `points`, each with its own
+    /// moduli or none: unit normals, positive weights summing to one.
+    fn on_unit_sphere(
+        law: Law,
+        points: impl Iterator<Item = ([f64; D], f64, Option<(f64, f64)>)>,
+    ) -> Result<Self, GeometryError> {
         let mut sum = 0.0;
         let model = Self::build(
             law,
-            points.into_iter().enumerate().map(|(i, (n, w))| {
-                let n = unit(i, &n.into())?;
+            points.enumerate().map(|(i, (n, w, moduli))| {
+                let n = unit(i, &n)?;
                 let w = positive("weight", i, w)?;
                 sum += w;
-                Ok((n, 1.0, D as f64 * w))
+                Ok(Direction {
+                    normal: n,
+                    a: 1.0,
+                    b: D as f64 * w,
+                    law: own_law(&law, i, moduli)?,
+                })
             }),
         )?;
         let tolerance = model.len() as f64 * f64::EPSILON;
@@ -237,14 +319,65 @@ where
         volume: f64,
         law: Law,
     ) -> Result<Self, GeometryError> {
+        Self::contacts(law, volume, contacts.iter().map(|c| Ok((*c, None))))
+    }
+
+    /// The discrete model of a network with every contact (eqs. 48–57):
+    /// each contact $c$ of `assembly` is a direction of its own, with normal
+    /// $\mathbf n^c = \mathbf l^c/\lVert\mathbf l^c\rVert$, $a_c = \lVert\mathbf l^c\rVert$,
+    /// $b_c = \lVert\mathbf l^c\rVert/V$ (multiplicity one, $V$ the
+    /// assembly's volume) and its own stiffnesses $(k_N^c, k_T^c)$ in place of
+    /// the law's, with the law's friction, yield stress, hardening and flow
+    /// rule ([`Law::with_stiffnesses`]). Its elastic tensor is the Voigt
+    /// tensor of eq. 16,
+    /// $\mathcal C = \frac1V\sum_c\lVert\mathbf l^c\rVert^2[k_N^c\mathbf N^c\otimes\mathbf N^c + k_T^c\mathbf T^{cT}\cdot\mathbf T^c]$
+    /// ([`crate::granular::Assembly::voigt_tensor`]), its stress that of
+    /// eq. 57 with Coulomb contacts (for $Y = 0$). With every contact's
+    /// stiffnesses equal to the law's this is [`Model::assembly`] of the
+    /// groups (normal, length, multiplicity one), bit for bit. The law's own
+    /// stiffnesses are not used ([`Model::law_of`] gives a contact's law).
+    ///
+    /// # Errors
+    /// [`GeometryError::NoStiffness`] for a contact without stiffnesses,
+    /// [`GeometryError::Moduli`] for stiffnesses that make no law (not
+    /// positive, or $k_T \le -H$: a network calibrated from a rule with
+    /// negative weights cannot slide), and as [`Model::assembly`].
+    pub fn from_network(assembly: &Assembly<D>, law: Law) -> Result<Self, GeometryError> {
+        Self::contacts(
+            law,
+            assembly.volume(),
+            assembly.contacts().iter().enumerate().map(|(index, c)| {
+                let k = c.stiffness().ok_or(GeometryError::NoStiffness { index })?;
+                let group = ContactGroup {
+                    normal: c.normal().into(),
+                    length: c.length(),
+                    multiplicity: 1.0,
+                };
+                Ok((group, Some(k)))
+            }),
+        )
+    }
+
+    /// Contact groups in `volume`, each with its own stiffnesses or none.
+    fn contacts(
+        law: Law,
+        volume: f64,
+        contacts: impl Iterator<Item = Result<(ContactGroup<D>, Option<(f64, f64)>), GeometryError>>,
+    ) -> Result<Self, GeometryError> {
         let v = positive("volume", 0, volume)?;
         Self::build(
             law,
-            contacts.iter().enumerate().map(|(i, c)| {
+            contacts.enumerate().map(|(i, c)| {
+                let (c, k) = c?;
                 let l = positive("branch length", i, c.length)?;
                 let m = positive("multiplicity", i, c.multiplicity)?;
                 let b = positive("stress weight m·l/V", i, m * l / v)?;
-                Ok((unit(i, &c.normal)?, l, b))
+                Ok(Direction {
+                    normal: unit(i, &c.normal)?,
+                    a: l,
+                    b,
+                    law: own_law(&law, i, k)?,
+                })
             }),
         )
     }
@@ -274,9 +407,30 @@ where
         Self::assembly(&list, packing.volume, law)
     }
 
-    /// The law.
+    /// The law the model was built with. For a model whose directions have
+    /// their own stiffnesses ([`Model::microplane_directional`],
+    /// [`Model::from_network`]) its friction, yield stress, hardening and flow
+    /// rule are every direction's, its stiffnesses none's: see [`Model::law_of`].
     pub fn law(&self) -> &Law {
         &self.law
+    }
+
+    /// The law of direction `c`: [`Model::law`], or the law with the
+    /// direction's own stiffnesses.
+    ///
+    /// # Panics
+    /// If `c` is not a direction of the model (`c >= self.len()`).
+    pub fn law_of(&self, c: usize) -> &Law {
+        assert!(c < self.len(), "direction {c} of a model of {}", self.len());
+        match self.per_direction.as_deref() {
+            None => &self.law,
+            Some(laws) => &laws[c],
+        }
+    }
+
+    /// Whether the directions have their own stiffnesses.
+    pub fn is_directional(&self) -> bool {
+        self.per_direction.is_some()
     }
 
     /// Number of directions.
@@ -303,6 +457,24 @@ where
     pub fn elastic_tangent(&self) -> &MandelMatrix<M> {
         &self.elastic
     }
+}
+
+/// One direction as a constructor hands it to `Model::build`.
+struct Direction<const D: usize> {
+    normal: Vector<D>,
+    /// $a_c$.
+    a: f64,
+    /// $b_c$.
+    b: f64,
+    /// Its own law, if it has its own stiffnesses.
+    law: Option<Law>,
+}
+
+/// The law of direction `index` with its own stiffnesses `k`, if any.
+fn own_law(law: &Law, index: usize, k: Option<(f64, f64)>) -> Result<Option<Law>, GeometryError> {
+    k.map(|(k_n, k_t)| law.with_stiffnesses(k_n, k_t))
+        .transpose()
+        .map_err(|error| GeometryError::Moduli { index, error })
 }
 
 /// The kinematic measures of direction `n` with scale `a` (eqs. 4, 29):

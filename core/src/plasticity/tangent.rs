@@ -36,12 +36,12 @@ where
         eps: &MandelVector<M>,
         order: FactorOrder,
     ) -> MandelMatrix<M> {
-        let law = &self.law;
-        let (k_n, k_t, tan_phi, mu_n) = (law.k_n(), law.k_t(), law.tan_phi(), law.mu_n());
         let mut c = self.elastic;
         let e = mandel::to_tensor2::<D, M>(eps);
         let mut corr = Corrections::<D, M>::new();
         for (i, (n, &[a, b])) in self.dirs.iter().zip(&self.scale).enumerate() {
+            let law = self.law_of(i);
+            let (k_n, k_t, tan_phi, mu_n) = (law.k_n(), law.k_t(), law.tan_phi(), law.mu_n());
             let local = match state.branch[i] {
                 Branch::Elastic => continue,
                 // An open direction carries no rate of traction (its apex moves only

@@ -15,6 +15,7 @@
 //! optimized build in CI.
 
 use super::kernel::{Branch, return_from_trial, trial_lanes};
+use super::law::{Law, Laws};
 use super::model::Model;
 use super::state::State;
 use super::tangent::Corrections;
@@ -159,9 +160,27 @@ where
         s
     }
 
+    /// The update with the model's one law, or with its law per direction:
+    /// two instances of one code, so that the one-law model pays nothing
+    /// for the other.
     #[inline(always)]
     fn update<const TANGENT: bool>(
         &self,
+        from: &State<D>,
+        eps: &MandelVector<M>,
+        to: &mut State<D>,
+        tangent: Option<&mut MandelMatrix<M>>,
+    ) -> MandelVector<M> {
+        match self.per_direction.as_deref() {
+            None => self.update_with::<TANGENT, Law>(&self.law, from, eps, to, tangent),
+            Some(laws) => self.update_with::<TANGENT, [Law]>(laws, from, eps, to, tangent),
+        }
+    }
+
+    #[inline(always)]
+    fn update_with<const TANGENT: bool, S: Laws + ?Sized>(
+        &self,
+        laws: &S,
         from: &State<D>,
         eps: &MandelVector<M>,
         to: &mut State<D>,
@@ -185,17 +204,17 @@ where
         let mut tail = [[0.0; 1]; M];
         let full = n / LANES * LANES;
         for c in (0..full).step_by(LANES) {
-            self.lanes::<LANES, TANGENT>(c, &e, from, to, &mut acc, &mut corr);
+            self.lanes::<LANES, TANGENT, S>(laws, c, &e, from, to, &mut acc, &mut corr);
         }
         // The remainder: one half-width group if it fits (a rule of 23
         // directions = 5·4 + 2 + 1 would otherwise leave 3 one at a time).
         let mut rest = full;
         if n - rest >= LANES / 2 {
-            self.lanes::<{ LANES / 2 }, TANGENT>(rest, &e, from, to, &mut half, &mut corr);
+            self.lanes::<{ LANES / 2 }, TANGENT, S>(laws, rest, &e, from, to, &mut half, &mut corr);
             rest += LANES / 2;
         }
         for c in rest..n {
-            self.lanes::<1, TANGENT>(c, &e, from, to, &mut tail, &mut corr);
+            self.lanes::<1, TANGENT, S>(laws, c, &e, from, to, &mut tail, &mut corr);
         }
         if let (Some(c), Some(corr)) = (tangent, corr.as_ref()) {
             corr.finish(c);
@@ -216,8 +235,10 @@ where
     /// the return map per direction; with `TANGENT`, the inelastic directions'
     /// corrections.
     #[inline(always)]
-    fn lanes<const L: usize, const TANGENT: bool>(
+    #[allow(clippy::too_many_arguments)]
+    fn lanes<const L: usize, const TANGENT: bool, S: Laws + ?Sized>(
         &self,
+        laws: &S,
         c: usize,
         e: &[[f64; D]; D],
         from: &State<D>,
@@ -225,7 +246,6 @@ where
         acc: &mut [[f64; L]; M],
         corr: &mut Option<Corrections<D, M>>,
     ) {
-        let law = &self.law;
         let g = &self.lanes;
         let nv: [[f64; L]; D] = std::array::from_fn(|i| lanes_of(bytemuck::cast_slice(&g.n[i]), c));
         let an: [[f64; L]; D] =
@@ -254,11 +274,12 @@ where
         let gamma0: [f64; L] = lanes_of(&from.gamma, c);
         let pl_t0 = &from.pl_t[c..c + L];
         let pl_t0l: [[f64; L]; D] = std::array::from_fn(|i| std::array::from_fn(|l| pl_t0[l][i]));
-        let tr = trial_lanes(law, &e_n, &e_t, &pl_n0, &pl_t0l, &gamma0);
+        let tr = trial_lanes(laws, c, &e_n, &e_t, &pl_n0, &pl_t0l, &gamma0);
         // The lanes of the new state (sliced once, so that the stores index without checks).
         let out = lanes_mut(to, c, L);
         for l in 0..L {
             let d = c + l;
+            let law = laws.at(d);
             let r = return_from_trial(law, &tr.lane(l), pl_n0[l], &pl_t0[l], gamma0[l]);
             s_n[l] = r.s_n;
             for (x, y) in s_t.iter_mut().zip(r.s_t.iter()) {

@@ -1,6 +1,7 @@
 //! The integration tests of mohr-core, one binary (one link) with a module per
 //! part of the paper: run one part with `cargo test -p mohr-core --test spec plasticity::`.
 
+mod anisotropic;
 mod convergence;
 mod dem;
 mod driver;

@@ -310,7 +310,7 @@ fn elastic_tangents_are_those_of_the_elastic_models() {
 }
 
 /// Every number of a state, as bits (so that -0 and +0, or two NaNs, are told apart).
-fn state_bits<const D: usize>(s: &State<D>) -> (Vec<u64>, Vec<Branch>) {
+pub(crate) fn state_bits<const D: usize>(s: &State<D>) -> (Vec<u64>, Vec<Branch>) {
     let mut v: Vec<f64> = Vec::new();
     v.extend(&s.pl_n);
     v.extend(s.pl_t.iter().flat_map(|p| p.iter().copied()));
@@ -318,7 +318,7 @@ fn state_bits<const D: usize>(s: &State<D>) -> (Vec<u64>, Vec<Branch>) {
     (v.iter().map(|x| x.to_bits()).collect(), s.branch.clone())
 }
 
-fn bits(x: &[f64]) -> Vec<u64> {
+pub(crate) fn bits(x: &[f64]) -> Vec<u64> {
     x.iter().map(|x| x.to_bits()).collect()
 }
 
