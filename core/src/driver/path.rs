@@ -9,6 +9,16 @@
 //! strain = { "11" = -2e-3, "33" = 0.0, "23" = 0.0, "13" = 0.0 }
 //! stress = { "22" = 0.0, "12" = 0.0 }
 //! ```
+//! A path may declare its dimension, `dim = 2` or `dim = 3` (optional;
+//! without it the caller decides, e.g. `mohr drive` from its rule):
+//! ```toml
+//! name = "biaxial compression of discs"
+//! dim = 2
+//! [[segment]]
+//! steps = 20
+//! strain = { "11" = -2e-3, "12" = 0.0 }
+//! stress = { "22" = -1.0 }
+//! ```
 //! Components are named by their tensor indices (`"11"`, `"22"`, `"33"`,
 //! `"23"`, `"13"`, `"12"` in $D = 3$; `"11"`, `"22"`, `"12"` in $D = 2$), and
 //! values are tensor components ($\varepsilon_{12}$, not the engineering
@@ -81,6 +91,34 @@ pub enum PathError {
     /// No segments at all.
     #[error("the load path has no segments; add at least one [[segment]]")]
     Empty,
+    /// A declared dimension other than 2 or 3.
+    #[error(
+        "dim = {dim}: a load path is 2-D (dim = 2: components 11, 22, 12) or 3-D (dim = 3: components 11, 22, 33, 23, 13, 12); give 2 or 3, or leave `dim` out"
+    )]
+    Dimension {
+        /// The value given.
+        dim: usize,
+    },
+    /// A path declaring one dimension resolved in another.
+    #[error(
+        "the path declares dim = {dim} but is run in {run}-D; run it in {dim}-D, or change `dim` and the components to {run}-D ones"
+    )]
+    WrongDimension {
+        /// The declared dimension.
+        dim: usize,
+        /// The dimension it is resolved in.
+        run: usize,
+    },
+    /// A component out of the $x_1x_2$ plane (`"33"`, `"23"`, `"13"`) in a 2-D path.
+    #[error(
+        "segment {segment}: component \"{key}\" is out of the x1x2 plane, and a 2-D path has only 11, 22, 12; remove it, or run the path in 3-D (dim = 3 and a rule on the sphere)"
+    )]
+    OutOfPlane {
+        /// Segment number (1-based).
+        segment: usize,
+        /// The component.
+        key: String,
+    },
 }
 
 /// One segment of a load path.
@@ -103,6 +141,12 @@ pub struct Segment {
 pub struct LoadPath {
     /// A name for reports.
     pub name: String,
+    /// The declared dimension, 2 or 3 (key `dim`, optional: `None` leaves it
+    /// to the caller; checked by [`LoadPath::declared_dim`] and
+    /// [`LoadPath::resolve`]). Written only when set, so that paths without
+    /// it read and write as before.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dim: Option<usize>,
     /// The segments.
     #[serde(rename = "segment")]
     pub segments: Vec<Segment>,
@@ -125,22 +169,43 @@ impl LoadPath {
     ///
     /// # Errors
     /// [`PathError::Parse`] with the parser's message (line and column);
-    /// [`PathError::NotFinite`] for a target `nan` or `inf`.
+    /// [`PathError::NotFinite`] for a target `nan` or `inf`;
+    /// [`PathError::Dimension`] for a `dim` other than 2 or 3.
     #[cfg(feature = "io")]
     pub fn from_toml(text: &str) -> Result<Self, PathError> {
         let path: Self = toml::from_str(text).map_err(|e| PathError::Parse(e.to_string()))?;
-        path.check_finite().map(|()| path)
+        path.checked()
     }
 
     /// Reads a path from JSON.
     ///
     /// # Errors
     /// [`PathError::Parse`] with the parser's message (also for a number
-    /// that overflows, `1e999`); [`PathError::NotFinite`] for a non-finite target.
+    /// that overflows, `1e999`); [`PathError::NotFinite`] for a non-finite
+    /// target; [`PathError::Dimension`] as [`LoadPath::from_toml`].
     #[cfg(feature = "io")]
     pub fn from_json(text: &str) -> Result<Self, PathError> {
         let path: Self = serde_json::from_str(text).map_err(|e| PathError::Parse(e.to_string()))?;
-        path.check_finite().map(|()| path)
+        path.checked()
+    }
+
+    /// The path as read, if its targets are finite and its `dim` admissible.
+    #[cfg(feature = "io")]
+    fn checked(self) -> Result<Self, PathError> {
+        self.check_finite()?;
+        self.declared_dim()?;
+        Ok(self)
+    }
+
+    /// The declared dimension: `Some(2)`, `Some(3)` or `None` (not declared).
+    ///
+    /// # Errors
+    /// [`PathError::Dimension`] for any other value.
+    pub fn declared_dim(&self) -> Result<Option<usize>, PathError> {
+        match self.dim {
+            None | Some(2 | 3) => Ok(self.dim),
+            Some(dim) => Err(PathError::Dimension { dim }),
+        }
     }
 
     /// The path as TOML, which [`LoadPath::from_toml`] reads back to the same path.
@@ -175,15 +240,24 @@ impl LoadPath {
     /// Checks the path for dimension `D` and resolves it to Mandel components.
     ///
     /// # Errors
-    /// [`PathError`] naming the segment and component at fault.
+    /// [`PathError`] naming the segment and component at fault: in $D = 2$ a
+    /// 3-D component (`"33"`, `"23"`, `"13"`) is [`PathError::OutOfPlane`];
+    /// a declared `dim` other than `D` is [`PathError::WrongDimension`] (or
+    /// [`PathError::Dimension`] if it is neither 2 nor 3).
     pub fn resolve<const D: usize, const M: usize>(&self) -> Result<Vec<Resolved<M>>, PathError>
     where
         Dim<D>: MandelDim<M>,
     {
+        if let Some(dim) = self.declared_dim()?
+            && dim != D
+        {
+            return Err(PathError::WrongDimension { dim, run: D });
+        }
         if self.segments.is_empty() {
             return Err(PathError::Empty);
         }
         let names = component_names::<D, M>();
+        let spatial = component_names::<3, 6>();
         let mut out = Vec::with_capacity(self.segments.len());
         for (s, seg) in self.segments.iter().enumerate() {
             let segment = s + 1;
@@ -191,6 +265,12 @@ impl LoadPath {
                 return Err(PathError::NoSteps { segment });
             }
             for key in seg.strain.keys().chain(seg.stress.keys()) {
+                if !names.contains(key) && spatial.contains(key) {
+                    return Err(PathError::OutOfPlane {
+                        segment,
+                        key: key.clone(),
+                    });
+                }
                 if !names.contains(key) {
                     return Err(PathError::UnknownComponent {
                         segment,
@@ -282,6 +362,7 @@ pub mod standard {
         }
         LoadPath {
             name: name("plane-strain uniaxial compression", cycles),
+            dim: None,
             segments,
         }
     }
@@ -312,6 +393,7 @@ pub mod standard {
         }
         LoadPath {
             name: name("confined simple shear", cycles),
+            dim: None,
             segments,
         }
     }
@@ -344,6 +426,7 @@ pub mod standard {
         }
         LoadPath {
             name: name("triaxial compression", cycles),
+            dim: None,
             segments,
         }
     }
@@ -383,5 +466,66 @@ mod tests {
             .insert("22".into(), f64::NEG_INFINITY);
         let e = path.to_toml().expect_err("inf target");
         assert!(e.to_string().contains("\"22\" is -inf"), "{e}");
+    }
+
+    /// `dim` is optional and written only when set: a path without it reads
+    /// and writes as before; with it, it is checked before anything else.
+    #[test]
+    fn the_declared_dimension_is_checked() {
+        let std = standard::plane_strain_uniaxial_compression(-1e-3, 4, 0);
+        assert!(!std.to_toml().unwrap().contains("dim"));
+        let disc = "name = \"x\"\ndim = 2\n[[segment]]\nsteps = 1\nstrain = { \"11\" = -1e-3, \"22\" = 0.0, \"12\" = 0.0 }\n";
+        let p = LoadPath::from_toml(disc).unwrap();
+        assert_eq!(p.dim, Some(2));
+        assert_eq!(LoadPath::from_toml(&p.to_toml().unwrap()).unwrap(), p);
+        assert_eq!(
+            LoadPath::from_json(&serde_json::to_string(&p).unwrap()).unwrap(),
+            p
+        );
+        assert_eq!(p.resolve::<2, 3>().unwrap().len(), 1);
+        assert_eq!(
+            p.resolve::<3, 6>(),
+            Err(PathError::WrongDimension { dim: 2, run: 3 })
+        );
+        let e = LoadPath::from_toml(&disc.replace("dim = 2", "dim = 4")).unwrap_err();
+        assert_eq!(e, PathError::Dimension { dim: 4 });
+        let mut p = p;
+        p.dim = Some(1);
+        assert_eq!(p.resolve::<2, 3>(), Err(PathError::Dimension { dim: 1 }));
+    }
+
+    /// In 2-D a component of the third axis is named as out of the plane;
+    /// a name that is no component at all stays unknown.
+    #[test]
+    fn a_3d_component_in_a_2d_path_is_out_of_plane() {
+        let std = standard::confined_simple_shear(1e-3, 2, 0);
+        for key in ["33", "23", "13"] {
+            let e = std.resolve::<2, 3>().unwrap_err();
+            assert!(
+                matches!(e, PathError::OutOfPlane { segment: 1, .. }),
+                "{e:?}"
+            );
+            let mut p = std.clone();
+            p.segments[0]
+                .strain
+                .retain(|k, _| k == key || !["33", "23", "13"].contains(&k.as_str()));
+            assert_eq!(
+                p.resolve::<2, 3>(),
+                Err(PathError::OutOfPlane {
+                    segment: 1,
+                    key: key.into()
+                })
+            );
+        }
+        let mut p = std.clone();
+        p.segments[0]
+            .strain
+            .retain(|k, _| !["33", "23", "13"].contains(&k.as_str()));
+        assert!(p.resolve::<2, 3>().is_ok());
+        p.segments[0].strain.insert("31".into(), 0.0);
+        assert!(matches!(
+            p.resolve::<2, 3>(),
+            Err(PathError::UnknownComponent { dim: 2, .. })
+        ));
     }
 }

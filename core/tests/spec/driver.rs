@@ -278,6 +278,7 @@ fn one_segment(steps: usize, strain: &[(&str, f64)], stress: &[(&str, f64)]) -> 
     let map = |v: &[(&str, f64)]| v.iter().map(|&(k, x)| (k.to_string(), x)).collect();
     LoadPath {
         name: "one segment".into(),
+        dim: None,
         segments: vec![Segment {
             steps,
             strain: map(strain),
