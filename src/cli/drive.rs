@@ -2,12 +2,12 @@
 //! history.
 //!
 //! The input is the driver's load path ([`mohr_core::driver::LoadPath`]:
-//! `name` and `[[segment]]` tables) plus a `[material]` table and an
-//! optional `rule`:
+//! `name`, an optional `dim` and `[[segment]]` tables) plus a `[material]`
+//! table and an optional `rule`:
 //!
 //! ```toml
 //! name = "plane-strain uniaxial compression"
-//! rule = "lebedev:59"          # optional; --rule overrides; default bazant-oh:21
+//! rule = "lebedev:59"          # optional; --rule overrides; default bazant-oh:21 (3-D), circle:32 (2-D)
 //!
 //! [material]
 //! young = 30000.0              # E [N/mm²], > 0
@@ -23,8 +23,29 @@
 //! stress = { "22" = 0.0, "12" = 0.0 }
 //! ```
 //!
-//! Microplanes in 3-D (eqs. 59–68) with moduli $C_N$, $C_T$ from $(E, \nu)$ by
-//! eq. 44: the `[material]` table is a [`mohr_core::Material`], which builds the law.
+//! **Dimension.** The run is 3-D (microplanes on the sphere, path
+//! components 11, 22, 33, 23, 13, 12) or 2-D (discs: microplanes on the
+//! circle, components 11, 22, 12), taken from the rule — a rule on the
+//! circle (`circle:N`, `mohr rules list`) makes it 2-D, one on the sphere
+//! 3-D — or from `dim = 2` / `dim = 3` in the file; a name that is both
+//! (`montecarlo:N`) is 3-D unless the file says `dim = 2`. A conflict (`dim = 2`
+//! with a rule on the sphere, `dim = 3` with one on the circle, a component
+//! 33, 23 or 13 in a 2-D path) is refused with the fix (exit 2) before
+//! anything is computed.
+//!
+//! **Material.** Microplanes (eqs. 59–68) with moduli $C_N$, $C_T$ from
+//! $(E, \nu)$: the `[material]` table is a [`mohr_core::Material`], which
+//! builds the law ([`Material::law_in`]). In 3-D by eq. 44,
+//! $C_N = \frac{E}{1-2\nu}$, $C_T = \frac{E}{1+\nu}\frac{1-4\nu}{1-2\nu}$. In
+//! 2-D, $(E, \nu)$ are the 3-D constants and give the 3-D Lamé constants
+//! $(\lambda, \mu)$; the disc model's moduli are those of the $D$-generic
+//! split ([`mohr_core::elasticity::moduli`]), $C_N = 2\lambda + 2\mu$,
+//! $C_T = 2\mu - 2\lambda$, whose elastic tensor is the in-plane part of the 3-D
+//! isotropic one: **plane strain** ($\varepsilon_{33} = 0$, $\sigma_{33}$ not
+//! computed; [`mohr_core::elasticity::isotropic`]). The plastic law then acts
+//! on the planes of the circle, i.e. a 2-D model of discs, not the 3-D
+//! sphere model under plane strain. The summary line of a 2-D run says so
+//! and prints $C_N$, $C_T$.
 //!
 //! Outputs, in the output directory (checked before anything is computed):
 //! - exit 0: `STEM.history.csv` ([`mohr_core::driver::History::to_csv`]) and
@@ -39,16 +60,26 @@
 //!   is left as it was, and no temporary file is left behind.
 //! - paths of more than [`MAX_STEPS`] steps are refused (exit 2) unless
 //!   `--allow-large` is given.
+//!
+//! Columns, in both dimensions the path's components in the path's order
+//! and convention (tensor components, not Mandel-scaled: `eps12` is
+//! $\varepsilon_{12}$, half the engineering shear):
+//! - history, 3-D: `step,segment,eps11,eps22,eps33,eps23,eps13,eps12,sig11,…,sig12,iterations,substeps,residual,sliding,open`;
+//!   2-D: `step,segment,eps11,eps22,eps12,sig11,sig22,sig12,iterations,substeps,residual,sliding,open`.
+//! - directions, 3-D: `n1,n2,n3,gamma,opening`; 2-D: `n1,n2,gamma,opening`
+//!   (one row per direction of the rule, one of each antipodal pair).
 
 use super::Failure;
 use mohr_core::Material;
 use mohr_core::driver::{
-    Distribution, DriveError, History, LoadPath, Measure, Options, Record, Segment, stream,
+    Distribution, DriveError, History, LoadPath, Measure, Options, PathError, Record, Segment,
+    stream,
 };
 use mohr_core::plasticity::{Law, Model};
-use mohr_core::tensor::mandel::{component_names, from_mandel};
-use mohr_quadrature::registry;
+use mohr_core::tensor::mandel::{Dim, MandelDim, component_names, from_mandel};
+use mohr_quadrature::{Rule, registry};
 use serde::Deserialize;
+use std::borrow::Cow;
 use std::fs::File;
 use std::io::{BufWriter, IsTerminal, Write};
 use std::ops::ControlFlow;
@@ -61,7 +92,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 pub struct Args {
     /// The load path and material, TOML (see docs/paths/ for examples).
     path: PathBuf,
-    /// Quadrature rule on the sphere (overrides the file's `rule`), e.g. lebedev:59, bazant-oh:21.
+    /// Quadrature rule (overrides the file's `rule`): on the sphere for 3-D, e.g. lebedev:59, bazant-oh:21; on the circle for 2-D, e.g. circle:32.
     #[arg(long)]
     rule: Option<String>,
     /// Output directory (created if missing) for STEM.history.csv and STEM.directions.csv.
@@ -75,6 +106,10 @@ pub struct Args {
 /// Rule used when neither `--rule` nor the file names one: the paper's 42
 /// points (21 directions) of Bažant & Oh (Fig. 8).
 const DEFAULT_RULE: &str = "bazant-oh:21";
+
+/// Rule used in 2-D (`dim = 2`) when neither `--rule` nor the file names
+/// one: 32 equally spaced points on the circle (16 directions, degree 31).
+const DEFAULT_RULE_2D: &str = "circle:32";
 
 /// Paths with at least this many steps show a progress bar on a terminal.
 const LONG_PATH: usize = 500;
@@ -93,6 +128,8 @@ const ROW_BYTES: usize = 220;
 #[serde(deny_unknown_fields)]
 struct Input {
     name: String,
+    #[serde(default)]
+    dim: Option<usize>,
     #[serde(default)]
     rule: Option<String>,
     material: Material,
@@ -115,26 +152,120 @@ fn parse(file: &Path, text: &str) -> Result<Input, Failure> {
     })
 }
 
-/// The law of `[material]`; errors name the field.
-fn law(file: &Path, m: &Material) -> Result<Law, Failure> {
-    m.law()
+/// The law of `[material]` in $D$ dimensions ([`Material::law_in`]); errors name the field.
+fn law<const D: usize>(file: &Path, m: &Material) -> Result<Law, Failure> {
+    m.law_in::<D>()
         .map_err(|e| Failure::usage(format!("{}: material.{}: {e}", file.display(), e.field())))
 }
 
-/// The rule on the sphere named `name`; a rule on the circle is named as such.
-fn sphere_rule(
-    name: &str,
-    origin: &str,
-) -> Result<std::borrow::Cow<'static, mohr_quadrature::Rule<3>>, Failure> {
-    registry::sphere(name).map_err(|e| {
-        if registry::circle(name).is_ok() {
-            Failure::usage(format!(
-                "{origin} {name}: a rule on the circle (2-D), but `mohr drive` runs a 3-D material point; give a rule on the sphere, e.g. {DEFAULT_RULE} or lebedev:59 (`mohr rules list`)"
-            ))
-        } else {
-            Failure::usage(format!("{origin} {name}: {e}"))
+/// The rule of a run, in the dimension it fixes.
+enum Rules {
+    /// A rule on the circle: a 2-D run.
+    Circle(Cow<'static, Rule<2>>),
+    /// A rule on the sphere: a 3-D run.
+    Sphere(Cow<'static, Rule<3>>),
+}
+
+/// The dimension and rule of a run, fixed from the names alone before
+/// anything is computed.
+struct Setup {
+    rules: Rules,
+    /// The rule's name.
+    name: String,
+    /// Where the name came from: `--rule`, `FILE: rule` or `default rule`.
+    origin: String,
+    /// Why the run is 2-D (for the message of a 3-D component), e.g. `the file says dim = 2`.
+    why: String,
+}
+
+/// The run's rule and dimension from `--rule`, the file's `rule` and `dim`
+/// (see the [module docs](self)); a conflict is an error naming the fix.
+fn setup(file: &Path, flag: Option<&str>, input: &Input) -> Result<Setup, Failure> {
+    let declared = LoadPath {
+        name: String::new(),
+        dim: input.dim,
+        segments: Vec::new(),
+    }
+    .declared_dim()
+    .map_err(|e| Failure::usage(format!("{}: {e}", file.display())))?;
+    let (name, origin) = match (flag, &input.rule) {
+        (Some(r), _) => (r.to_string(), "--rule".to_string()),
+        (None, Some(r)) => (r.clone(), format!("{}: rule", file.display())),
+        (None, None) if declared == Some(2) => {
+            (DEFAULT_RULE_2D.to_string(), "default rule".to_string())
         }
+        (None, None) => (DEFAULT_RULE.to_string(), "default rule".to_string()),
+    };
+    let bad = |e: mohr_quadrature::QuadratureError| Failure::usage(format!("{origin} {name}: {e}"));
+    // The rule as a message names it after the file: `--rule X` or `the file's rule X`.
+    let named = match flag {
+        Some(_) => format!("--rule {name}"),
+        None => format!("the file's rule {name}"),
+    };
+    let conflict = |dim: usize, on: &str, give: &str| {
+        Failure::usage(format!(
+            "{}: dim = {dim}, but {named} is a rule on the {on}; give a rule on the {give} (`mohr rules list`), or change `dim`",
+            file.display()
+        ))
+    };
+    let rules = if declared == Some(2) {
+        match registry::circle(&name) {
+            Ok(c) => Rules::Circle(c),
+            Err(_) if registry::sphere(&name).is_ok() => {
+                return Err(conflict(
+                    2,
+                    "sphere (3-D)",
+                    &format!("circle for 2-D, e.g. {DEFAULT_RULE_2D}"),
+                ));
+            }
+            Err(e) => return Err(bad(e)),
+        }
+    } else {
+        match registry::sphere(&name) {
+            Ok(s) => Rules::Sphere(s),
+            Err(e) => match registry::circle(&name) {
+                Ok(c) if declared.is_none() => Rules::Circle(c),
+                Ok(_) => {
+                    return Err(conflict(
+                        3,
+                        "circle (2-D)",
+                        &format!("sphere for 3-D, e.g. {DEFAULT_RULE} or lebedev:59"),
+                    ));
+                }
+                Err(_) => return Err(bad(e)),
+            },
+        }
+    };
+    let why = if declared == Some(2) {
+        "the file says dim = 2".to_string()
+    } else {
+        format!("{named} is a rule on the circle")
+    };
+    Ok(Setup {
+        rules,
+        name,
+        origin,
+        why,
     })
+}
+
+/// The model of a run, built in this one place from the dimension (`D`),
+/// the rule and the material: the isotropic microplane model on one
+/// direction of each antipodal pair of `rule`, with the law of `[material]`
+/// in $D$ dimensions.
+fn model<const D: usize, const M: usize>(
+    file: &Path,
+    setup: &Setup,
+    rule: &Rule<D>,
+    material: &Material,
+) -> Result<Model<D, M>, Failure>
+where
+    Dim<D>: MandelDim<M>,
+{
+    let law = law::<D>(file, material)?;
+    let points = rule.directions().unwrap_or(rule);
+    Model::microplane_on_rule(points, law)
+        .map_err(|e| Failure::usage(format!("{} {}: {e}", setup.origin, setup.name)))
 }
 
 /// The output directory, created if missing; refused if it is not a
@@ -217,13 +348,16 @@ fn finish(file: BufWriter<File>, tmp: &Temporary) -> Result<(), Failure> {
 /// temporary history `tmp` and `STEM{infix}.directions.csv` from `last`:
 /// both complete under temporary names before either is renamed over its
 /// target. Returns the two paths.
-fn publish(
+fn publish<const D: usize, const M: usize>(
     dir: &Path,
     stem: &str,
     infix: &str,
     history: (BufWriter<File>, Temporary),
-    last: &History<3, 6>,
-) -> Result<[PathBuf; 2], Failure> {
+    last: &History<D, M>,
+) -> Result<[PathBuf; 2], Failure>
+where
+    Dim<D>: MandelDim<M>,
+{
     let (file, tmp) = history;
     finish(file, &tmp)?;
     let names = [
@@ -243,20 +377,25 @@ fn publish(
 
 /// What the sink saw: steps, their Newton iterations, the last record and
 /// the state it ends in.
-struct Seen {
+struct Seen<const D: usize, const M: usize> {
     steps: usize,
     iterations: usize,
-    last: Option<Record<6>>,
-    state: History<3, 6>,
+    last: Option<Record<M>>,
+    state: History<D, M>,
 }
 
-/// One line: steps, iterations, final stress, fractions, largest γ.
-fn summary(
-    seen: &Seen,
-    rule: &mohr_quadrature::Rule<3>,
+/// One line: steps, iterations, final stress, fractions, largest γ; in 2-D
+/// also the plane-strain moduli of the discs.
+fn summary<const D: usize, const M: usize>(
+    seen: &Seen<D, M>,
+    model: &Model<D, M>,
+    rule: &Rule<D>,
     rule_name: &str,
     files: &[PathBuf; 2],
-) -> String {
+) -> String
+where
+    Dim<D>: MandelDim<M>,
+{
     let h = &seen.state;
     let mut line = format!(
         "{}: {} steps, {} Newton iterations, rule {rule_name} ({} directions)",
@@ -265,14 +404,22 @@ fn summary(
         seen.iterations,
         h.directions.len()
     );
+    if D == 2 {
+        let law = model.law();
+        line.push_str(&format!(
+            "; 2-D discs in plane strain, C_N = 2λ+2μ = {:.4e}, C_T = 2μ-2λ = {:.4e} (λ, μ of E, ν)",
+            law.k_n(),
+            law.k_t()
+        ));
+    }
     if let Some(last) = &seen.last {
-        let names = component_names::<3, 6>();
-        let sigma: Vec<String> = (0..6)
+        let names = component_names::<D, M>();
+        let sigma: Vec<String> = (0..M)
             .map(|a| {
                 format!(
                     "{}={:.4e}",
                     names[a],
-                    from_mandel::<3, 6>(a, last.stress[a])
+                    from_mandel::<D, M>(a, last.stress[a])
                 )
             })
             .collect();
@@ -285,10 +432,11 @@ fn summary(
     }
     if let Ok(d) = Distribution::new(h, rule) {
         let peak = d.peak(Measure::Sliding);
-        let n = peak.direction;
+        let n: Vec<String> = peak.direction.iter().map(|x| format!("{x:.3}")).collect();
         line.push_str(&format!(
-            "; max γ {:.3e} at n = ({:.3}, {:.3}, {:.3})",
-            peak.value, n[0], n[1], n[2]
+            "; max γ {:.3e} at n = ({})",
+            peak.value,
+            n.join(", ")
         ));
     }
     line.push_str(&format!(
@@ -305,22 +453,46 @@ pub fn run(args: &Args) -> Result<(), Failure> {
     let text = std::fs::read_to_string(file)
         .map_err(|e| Failure::usage(format!("cannot read {}: {e}", file.display())))?;
     let input = parse(file, &text)?;
-    let law = law(file, &input.material)?;
-    let (rule_name, origin) = match (&args.rule, &input.rule) {
-        (Some(r), _) => (r.clone(), "--rule".to_string()),
-        (None, Some(r)) => (r.clone(), format!("{}: rule", file.display())),
-        (None, None) => (DEFAULT_RULE.to_string(), "default rule".to_string()),
+    let setup = match setup(file, args.rule.as_deref(), &input) {
+        Ok(setup) => setup,
+        Err(e) => {
+            // A bad material is named before a bad rule, as it always was.
+            law::<3>(file, &input.material)?;
+            return Err(e);
+        }
     };
-    let rule = sphere_rule(&rule_name, &origin)?;
-    let points = rule.directions().unwrap_or(&rule);
-    let model = Model::microplane_on_rule(points, law)
-        .map_err(|e| Failure::usage(format!("{origin} {rule_name}: {e}")))?;
+    match &setup.rules {
+        Rules::Sphere(rule) => run_in::<3, 6>(args, input, &setup, rule),
+        Rules::Circle(rule) => run_in::<2, 3>(args, input, &setup, rule),
+    }
+}
+
+/// [`run`] in $D$ dimensions, on `rule`.
+fn run_in<const D: usize, const M: usize>(
+    args: &Args,
+    input: Input,
+    setup: &Setup,
+    rule: &Rule<D>,
+) -> Result<(), Failure>
+where
+    Dim<D>: MandelDim<M>,
+{
+    let file = &args.path;
+    let model = model::<D, M>(file, setup, rule, &input.material)?;
+    let points = rule.directions().unwrap_or(rule);
+    let rule_name = &setup.name;
     let path = LoadPath {
         name: input.name,
+        dim: input.dim,
         segments: input.segments,
     };
-    path.resolve::<3, 6>()
-        .map_err(|e| Failure::usage(format!("{}: {e}", file.display())))?;
+    path.resolve::<D, M>().map_err(|e| {
+        let why = match e {
+            PathError::OutOfPlane { .. } => format!("; the run is 2-D because {}", setup.why),
+            _ => String::new(),
+        };
+        Failure::usage(format!("{}: {e}{why}", file.display()))
+    })?;
     let steps = path.steps();
     if steps > MAX_STEPS && !args.allow_large {
         return Err(Failure::usage(format!(
@@ -350,12 +522,12 @@ pub fn run(args: &Args) -> Result<(), Failure> {
         last: None,
         state: History::empty(&model, &path.name),
     };
-    let mut written = csv.write_all(History::<3, 6>::csv_header().as_bytes());
+    let mut written = csv.write_all(History::<D, M>::csv_header().as_bytes());
     let outcome = if written.is_err() {
         Ok(History::empty(&model, &path.name))
     } else {
         stream(&model, &path, &Options::default(), &mut |record, state| {
-            written = csv.write_all(History::<3, 6>::csv_row(record).as_bytes());
+            written = csv.write_all(History::<D, M>::csv_row(record).as_bytes());
             seen.steps += 1;
             seen.iterations += record.iterations;
             seen.state.set_final_state(state);
@@ -379,7 +551,7 @@ pub fn run(args: &Args) -> Result<(), Failure> {
     match outcome {
         Ok(_) => {
             let files = publish(dir, &stem, "", (csv, tmp), &seen.state)?;
-            super::print_out(&summary(&seen, points, &rule_name, &files))
+            super::print_out(&summary(&seen, &model, points, rule_name, &files))
         }
         Err(e @ DriveError::Diverged { .. }) => {
             let files = publish(dir, &stem, ".incomplete", (csv, tmp), &seen.state)?;

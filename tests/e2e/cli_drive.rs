@@ -2,21 +2,24 @@
 
 use crate::common::mohr;
 
+use mohr::core::Material;
+use mohr::core::driver::LoadPath;
 use mohr::verify::example43::{Problem, run};
 use std::fs;
 use std::path::{Path, PathBuf};
 
-fn paths_dir() -> PathBuf {
+pub(crate) fn paths_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/paths")
 }
 
-fn scratch(tag: &str) -> PathBuf {
+pub(crate) fn scratch(tag: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("mohr-drive-{tag}-{}", std::process::id()));
     let _ = fs::remove_dir_all(&dir);
     dir
 }
 
-fn column(csv: &str, name: &str) -> Vec<f64> {
+/// The numbers of column `name` of a CSV.
+pub(crate) fn column(csv: &str, name: &str) -> Vec<f64> {
     let mut lines = csv.lines();
     let header: Vec<&str> = lines.next().expect("header").split(',').collect();
     let k = header.iter().position(|h| *h == name).expect("column");
@@ -70,31 +73,104 @@ fn uniaxial_compression_file_writes_history_and_directions_equal_to_the_library_
     let _ = fs::remove_dir_all(&out);
 }
 
+/// Every shipped path, 2-D and 3-D, runs as written (its own rule, or the
+/// default): exit 0, one summary line, one history row per step with the
+/// columns of its dimension, one directions row per direction, and every
+/// strain-controlled component of the last segment at its target.
 #[test]
 fn every_shipped_path_runs() {
     let out = scratch("all");
-    let mut seen = 0;
+    let mut seen = [0, 0];
     for entry in fs::read_dir(paths_dir()).expect("docs/paths") {
         let path = entry.expect("entry").path();
-        if path.extension().is_some_and(|e| e == "toml") {
-            let o = mohr(&[
-                "drive",
-                path.to_str().expect("utf-8"),
-                "--rule",
-                "bazant-oh:21",
-                "--out",
-                out.to_str().expect("utf-8"),
-            ]);
-            assert!(
-                o.status.success(),
-                "{}: {}",
-                path.display(),
-                String::from_utf8_lossy(&o.stderr)
-            );
-            seen += 1;
+        if path.extension().is_none_or(|e| e != "toml") {
+            continue;
         }
+        let o = drive_into(&path, &out, &[]);
+        assert!(
+            o.status.success(),
+            "{}: {}",
+            path.display(),
+            String::from_utf8_lossy(&o.stderr)
+        );
+        assert_eq!(String::from_utf8_lossy(&o.stdout).lines().count(), 1);
+        let text = fs::read_to_string(&path).expect("path file");
+        let (load, _) = run_parts(&text);
+        let stem = path
+            .file_stem()
+            .expect("stem")
+            .to_string_lossy()
+            .into_owned();
+        let history = fs::read_to_string(out.join(format!("{stem}.history.csv"))).expect("history");
+        let dirs = fs::read_to_string(out.join(format!("{stem}.directions.csv"))).expect("dirs");
+        let two = load.dim == Some(2);
+        let names: &[&str] = if two {
+            &["11", "22", "12"]
+        } else {
+            &["11", "22", "33", "23", "13", "12"]
+        };
+        let header: Vec<String> = ["step", "segment"]
+            .into_iter()
+            .map(String::from)
+            .chain(names.iter().map(|n| format!("eps{n}")))
+            .chain(names.iter().map(|n| format!("sig{n}")))
+            .chain(
+                ["iterations", "substeps", "residual", "sliding", "open"]
+                    .into_iter()
+                    .map(String::from),
+            )
+            .collect();
+        assert_eq!(history.lines().next(), Some(header.join(",").as_str()));
+        assert_eq!(history.lines().count() - 1, load.steps(), "{stem}");
+        let n_header = if two {
+            "n1,n2,gamma,opening"
+        } else {
+            "n1,n2,n3,gamma,opening"
+        };
+        assert_eq!(dirs.lines().next(), Some(n_header));
+        let rule = text
+            .lines()
+            .find_map(|l| l.strip_prefix("rule = \""))
+            .map_or("bazant-oh:21", |r| r.trim_end_matches('"'));
+        let directions = if two {
+            mohr::quadrature::registry::circle(rule)
+                .expect("rule")
+                .directions()
+                .expect("pairs")
+                .len()
+        } else {
+            mohr::quadrature::registry::sphere(rule)
+                .expect("rule")
+                .directions()
+                .expect("pairs")
+                .len()
+        };
+        assert_eq!(dirs.lines().count() - 1, directions, "{stem}");
+        // The last step's strain is start + (target - start)·1 in Mandel
+        // components, scaled back by 1/√2 off the diagonal: a few roundings,
+        // each ≤ ε_mach of the largest strain target of the path; 8 ε_mach
+        // of it bounds them.
+        let largest = load
+            .segments
+            .iter()
+            .flat_map(|s| s.strain.values())
+            .fold(0.0f64, |m, v| m.max(v.abs()));
+        let last = load.segments.last().expect("a segment");
+        for (key, target) in &last.strain {
+            let got = *column(&history, &format!("eps{key}"))
+                .last()
+                .expect("a row");
+            assert!(
+                (got - target).abs() <= 8.0 * f64::EPSILON * largest,
+                "{stem} eps{key}: {got}"
+            );
+        }
+        seen[usize::from(two)] += 1;
     }
-    assert!(seen >= 4, "expected the four shipped paths, found {seen}");
+    assert!(
+        seen[0] >= 4 && seen[1] >= 2,
+        "expected 4 shipped 3-D and 2 shipped 2-D paths, found {seen:?}"
+    );
     let _ = fs::remove_dir_all(&out);
 }
 
@@ -132,8 +208,21 @@ fn bad_material_exits_2_naming_file_and_field_and_writes_nothing() {
     let _ = fs::remove_dir_all(&out);
 }
 
+/// The load path and the material of a run file (its `rule` and
+/// `[material]` are not load-path fields).
+pub(crate) fn run_parts(text: &str) -> (LoadPath, Material) {
+    let mut table: toml::Table = toml::from_str(text).expect("toml");
+    table.remove("rule");
+    let material = table
+        .remove("material")
+        .expect("[material]")
+        .try_into()
+        .expect("material");
+    (table.try_into().expect("a load path"), material)
+}
+
 /// `mohr drive FILE --out OUT EXTRA…`.
-fn drive_into(file: &Path, out: &Path, extra: &[&str]) -> std::process::Output {
+pub(crate) fn drive_into(file: &Path, out: &Path, extra: &[&str]) -> std::process::Output {
     let mut args = vec![
         "drive",
         file.to_str().expect("utf-8"),
@@ -144,7 +233,7 @@ fn drive_into(file: &Path, out: &Path, extra: &[&str]) -> std::process::Output {
     mohr(&args)
 }
 
-fn names(dir: &Path) -> Vec<String> {
+pub(crate) fn names(dir: &Path) -> Vec<String> {
     let mut names: Vec<String> = fs::read_dir(dir)
         .expect("dir")
         .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())

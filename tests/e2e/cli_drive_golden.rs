@@ -7,7 +7,7 @@
 //! commit): `mohr drive docs/paths/P.toml --rule bazant-oh:21 --out DIR`, the
 //! out directory in the summary replaced by `OUT`.
 
-use crate::common::mohr;
+use crate::cli_drive::drive_into;
 use std::fs;
 use std::path::{Path, PathBuf};
 
@@ -26,14 +26,7 @@ fn run(stem: &str, extra: &[&str]) -> (String, PathBuf) {
     let out = std::env::temp_dir().join(format!("mohr-golden-{stem}-{}", std::process::id()));
     let _ = fs::remove_dir_all(&out);
     let file = root().join("docs/paths").join(format!("{stem}.toml"));
-    let mut args = vec![
-        "drive",
-        file.to_str().expect("utf-8"),
-        "--out",
-        out.to_str().expect("utf-8"),
-    ];
-    args.extend_from_slice(extra);
-    let o = mohr(&args);
+    let o = drive_into(&file, &out, extra);
     assert!(
         o.status.success(),
         "{stem}: {}",

@@ -3,6 +3,7 @@
 
 mod cli;
 mod cli_drive;
+mod cli_drive_2d;
 mod cli_drive_golden;
 mod cli_elastic;
 mod cli_rules;
