@@ -118,12 +118,16 @@ const LONG_PATH: usize = 500;
 /// `steps` would otherwise fill the disk (and run for hours).
 pub const MAX_STEPS: usize = 1_000_000;
 
-/// Bytes of a typical line of the history CSV, for the size in the message
-/// of [`MAX_STEPS`].
-const ROW_BYTES: usize = 220;
+/// Bytes of a typical line of the history CSV with `m` Mandel components
+/// (strain and stress each): about 40 for the counters and fractions and 30
+/// per component, 220 in 3-D and 130 in 2-D; for the size in the message of
+/// [`MAX_STEPS`].
+const fn row_bytes(m: usize) -> usize {
+    40 + 30 * m
+}
 
-/// The whole input file: the load path, the rule and the `[material]` table
-/// ([`Material`]).
+/// The whole input file: the load path ([`LoadPath`]'s fields), the rule
+/// and the `[material]` table ([`Material`]).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct Input {
@@ -180,17 +184,18 @@ struct Setup {
 
 /// The run's rule and dimension from `--rule`, the file's `rule` and `dim`
 /// (see the [module docs](self)); a conflict is an error naming the fix.
-fn setup(file: &Path, flag: Option<&str>, input: &Input) -> Result<Setup, Failure> {
-    let declared = LoadPath {
-        name: String::new(),
-        dim: input.dim,
-        segments: Vec::new(),
-    }
-    .declared_dim()
-    .map_err(|e| Failure::usage(format!("{}: {e}", file.display())))?;
-    let (name, origin) = match (flag, &input.rule) {
+fn setup(
+    file: &Path,
+    flag: Option<&str>,
+    rule: Option<&str>,
+    path: &LoadPath,
+) -> Result<Setup, Failure> {
+    let declared = path
+        .declared_dim()
+        .map_err(|e| Failure::usage(format!("{}: {e}", file.display())))?;
+    let (name, origin) = match (flag, rule) {
         (Some(r), _) => (r.to_string(), "--rule".to_string()),
-        (None, Some(r)) => (r.clone(), format!("{}: rule", file.display())),
+        (None, Some(r)) => (r.to_string(), format!("{}: rule", file.display())),
         (None, None) if declared == Some(2) => {
             (DEFAULT_RULE_2D.to_string(), "default rule".to_string())
         }
@@ -252,7 +257,8 @@ fn setup(file: &Path, flag: Option<&str>, input: &Input) -> Result<Setup, Failur
 /// The model of a run, built in this one place from the dimension (`D`),
 /// the rule and the material: the isotropic microplane model on one
 /// direction of each antipodal pair of `rule`, with the law of `[material]`
-/// in $D$ dimensions.
+/// in $D$ dimensions. (A calibrated, direction-dependent material, e.g. a
+/// card named in `[material]`, is built here too when it comes.)
 fn model<const D: usize, const M: usize>(
     file: &Path,
     setup: &Setup,
@@ -453,7 +459,12 @@ pub fn run(args: &Args) -> Result<(), Failure> {
     let text = std::fs::read_to_string(file)
         .map_err(|e| Failure::usage(format!("cannot read {}: {e}", file.display())))?;
     let input = parse(file, &text)?;
-    let setup = match setup(file, args.rule.as_deref(), &input) {
+    let path = LoadPath {
+        name: input.name,
+        dim: input.dim,
+        segments: input.segments,
+    };
+    let setup = match setup(file, args.rule.as_deref(), input.rule.as_deref(), &path) {
         Ok(setup) => setup,
         Err(e) => {
             // A bad material is named before a bad rule, as it always was.
@@ -462,15 +473,16 @@ pub fn run(args: &Args) -> Result<(), Failure> {
         }
     };
     match &setup.rules {
-        Rules::Sphere(rule) => run_in::<3, 6>(args, input, &setup, rule),
-        Rules::Circle(rule) => run_in::<2, 3>(args, input, &setup, rule),
+        Rules::Sphere(rule) => run_in::<3, 6>(args, &path, &input.material, &setup, rule),
+        Rules::Circle(rule) => run_in::<2, 3>(args, &path, &input.material, &setup, rule),
     }
 }
 
 /// [`run`] in $D$ dimensions, on `rule`.
 fn run_in<const D: usize, const M: usize>(
     args: &Args,
-    input: Input,
+    path: &LoadPath,
+    material: &Material,
     setup: &Setup,
     rule: &Rule<D>,
 ) -> Result<(), Failure>
@@ -478,14 +490,9 @@ where
     Dim<D>: MandelDim<M>,
 {
     let file = &args.path;
-    let model = model::<D, M>(file, setup, rule, &input.material)?;
+    let model = model::<D, M>(file, setup, rule, material)?;
     let points = rule.directions().unwrap_or(rule);
     let rule_name = &setup.name;
-    let path = LoadPath {
-        name: input.name,
-        dim: input.dim,
-        segments: input.segments,
-    };
     path.resolve::<D, M>().map_err(|e| {
         let why = match e {
             PathError::OutOfPlane { .. } => format!("; the run is 2-D because {}", setup.why),
@@ -498,8 +505,8 @@ where
         return Err(Failure::usage(format!(
             "{}: the path has {steps} steps, whose history would take about {} MB (the limit is {MAX_STEPS} steps, about {} MB); check `steps` for a typo, or pass --allow-large",
             file.display(),
-            steps.saturating_mul(ROW_BYTES) / 1_000_000,
-            MAX_STEPS * ROW_BYTES / 1_000_000
+            steps.saturating_mul(row_bytes(M)) / 1_000_000,
+            MAX_STEPS * row_bytes(M) / 1_000_000
         )));
     }
     let stem = file
@@ -526,7 +533,7 @@ where
     let outcome = if written.is_err() {
         Ok(History::empty(&model, &path.name))
     } else {
-        stream(&model, &path, &Options::default(), &mut |record, state| {
+        stream(&model, path, &Options::default(), &mut |record, state| {
             written = csv.write_all(History::<D, M>::csv_row(record).as_bytes());
             seen.steps += 1;
             seen.iterations += record.iterations;

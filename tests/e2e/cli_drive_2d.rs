@@ -171,6 +171,22 @@ fn dimension_conflicts_are_refused_with_the_fix_before_the_run() {
     let stdout = String::from_utf8_lossy(&o.stdout);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(stdout.contains("rule circle:32"), "{stdout}");
+    // A name on both the sphere and the circle is 3-D unless the file says dim = 2.
+    let o = drive_into(&file, &dir.join("out"), &["--rule", "montecarlo:40"]);
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        stdout.contains("rule montecarlo:40 (40 directions); 2-D"),
+        "{stdout}"
+    );
+    let file = run_file(&dir, "spatial", "", spatial);
+    let o = drive_into(&file, &dir.join("out"), &["--rule", "montecarlo:40"]);
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        stdout.contains("rule montecarlo:40 (40 directions); final stress 11="),
+        "{stdout}"
+    );
     let file = run_file(&dir, "spatial", "dim = 3", spatial);
     let o = drive_into(&file, &dir.join("out"), &[]);
     let stdout = String::from_utf8_lossy(&o.stdout);
