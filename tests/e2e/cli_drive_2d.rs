@@ -165,35 +165,49 @@ fn dimension_conflicts_are_refused_with_the_fix_before_the_run() {
         }
         assert!(!out.exists(), "{head}: output written");
     }
-    // `dim = 2` alone picks the 2-D default rule; `dim = 3` a 3-D path runs as before.
-    let file = run_file(&dir, "plane", "dim = 2", plane);
-    let o = drive_into(&file, &dir.join("out"), &[]);
-    let stdout = String::from_utf8_lossy(&o.stdout);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert!(stdout.contains("rule circle:32"), "{stdout}");
-    // A name on both the sphere and the circle is 3-D unless the file says dim = 2.
-    let o = drive_into(&file, &dir.join("out"), &["--rule", "montecarlo:40"]);
-    let stdout = String::from_utf8_lossy(&o.stdout);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert!(
-        stdout.contains("rule montecarlo:40 (40 directions); 2-D"),
-        "{stdout}"
-    );
-    let file = run_file(&dir, "spatial", "", spatial);
-    let o = drive_into(&file, &dir.join("out"), &["--rule", "montecarlo:40"]);
-    let stdout = String::from_utf8_lossy(&o.stdout);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert!(
-        stdout.contains("rule montecarlo:40 (40 directions); final stress 11="),
-        "{stdout}"
-    );
-    let file = run_file(&dir, "spatial", "dim = 3", spatial);
-    let o = drive_into(&file, &dir.join("out"), &[]);
-    let stdout = String::from_utf8_lossy(&o.stdout);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert!(
-        stdout.contains("rule bazant-oh:21") && stdout.contains("33="),
-        "{stdout}"
-    );
+    // `dim = 2` alone picks the 2-D default rule; a name on both the sphere
+    // and the circle (montecarlo) is 3-D unless the file says dim = 2; a 3-D
+    // path with `dim = 3` runs as before.
+    let runs = [
+        (
+            "plane",
+            "dim = 2",
+            plane,
+            &[][..],
+            "rule circle:32 (16 directions); 2-D",
+        ),
+        (
+            "plane",
+            "dim = 2",
+            plane,
+            &["--rule", "montecarlo:40"][..],
+            "rule montecarlo:40 (40 directions); 2-D",
+        ),
+        (
+            "spatial",
+            "",
+            spatial,
+            &["--rule", "montecarlo:40"][..],
+            "rule montecarlo:40 (40 directions); final stress 11=",
+        ),
+        (
+            "spatial",
+            "dim = 3",
+            spatial,
+            &[][..],
+            "rule bazant-oh:21 (21 directions); final stress 11=",
+        ),
+    ];
+    for (name, head, segment, extra, want) in runs {
+        let file = run_file(&dir, name, head, segment);
+        let o = drive_into(&file, &dir.join("out"), extra);
+        let stdout = String::from_utf8_lossy(&o.stdout);
+        assert!(
+            o.status.success(),
+            "{head}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        assert!(stdout.contains(want), "{head} {extra:?}: {stdout}");
+    }
     let _ = fs::remove_dir_all(&dir);
 }
