@@ -255,21 +255,21 @@ fn setup(
 }
 
 /// The model of a run, built in this one place from the dimension (`D`),
-/// the rule and the material: the isotropic microplane model on one
-/// direction of each antipodal pair of `rule`, with the law of `[material]`
-/// in $D$ dimensions. (A calibrated, direction-dependent material, e.g. a
-/// card named in `[material]`, is built here too when it comes.)
+/// the rule and the material: the isotropic microplane model on `points`
+/// (one direction of each antipodal pair of the run's rule), with the law of
+/// `[material]` in $D$ dimensions. (A calibrated, direction-dependent
+/// material, e.g. a card named in `[material]`, is built here too when it
+/// comes.)
 fn model<const D: usize, const M: usize>(
     file: &Path,
     setup: &Setup,
-    rule: &Rule<D>,
+    points: &Rule<D>,
     material: &Material,
 ) -> Result<Model<D, M>, Failure>
 where
     Dim<D>: MandelDim<M>,
 {
     let law = law::<D>(file, material)?;
-    let points = rule.directions().unwrap_or(rule);
     Model::microplane_on_rule(points, law)
         .map_err(|e| Failure::usage(format!("{} {}: {e}", setup.origin, setup.name)))
 }
@@ -490,8 +490,8 @@ where
     Dim<D>: MandelDim<M>,
 {
     let file = &args.path;
-    let model = model::<D, M>(file, setup, rule, material)?;
     let points = rule.directions().unwrap_or(rule);
+    let model = model::<D, M>(file, setup, points, material)?;
     let rule_name = &setup.name;
     path.resolve::<D, M>().map_err(|e| {
         let why = match e {
