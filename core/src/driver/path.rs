@@ -221,6 +221,7 @@ impl LoadPath {
 
     /// Whether every target is finite (in any segment, under any name): a
     /// path read from a file or written to one never holds `nan` or `inf`.
+    #[cfg(feature = "io")]
     fn check_finite(&self) -> Result<(), PathError> {
         for (s, seg) in self.segments.iter().enumerate() {
             for (key, &value) in seg.strain.iter().chain(&seg.stress) {
