@@ -211,3 +211,40 @@ fn dimension_conflicts_are_refused_with_the_fix_before_the_run() {
     }
     let _ = fs::remove_dir_all(&dir);
 }
+
+/// The exit contract is the 3-D one: a mean tension that a cohesionless
+/// disc material cannot carry exits 1, keeps nothing under the final names
+/// and writes the steps done, with the 2-D columns, to `STEM.incomplete.*`.
+#[test]
+fn a_2d_run_that_fails_writes_the_steps_done_apart() {
+    let dir = scratch("tension2d");
+    let file = run_file(
+        &dir,
+        "pull",
+        "dim = 2",
+        "steps = 4\nstrain = { \"12\" = 0.0 }\nstress = { \"11\" = 1.0, \"22\" = 1.0 }",
+    );
+    let out = dir.join("out");
+    let o = drive_into(&file, &out, &[]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("did not converge") && err.contains("incomplete"),
+        "{err}"
+    );
+    assert_eq!(
+        names(&out),
+        [
+            "pull.incomplete.directions.csv",
+            "pull.incomplete.history.csv"
+        ]
+    );
+    let partial = fs::read_to_string(out.join("pull.incomplete.history.csv")).expect("partial");
+    assert!(
+        partial.starts_with("step,segment,eps11,eps22,eps12,sig11,sig22,sig12,iterations,"),
+        "{partial}"
+    );
+    let dirs = fs::read_to_string(out.join("pull.incomplete.directions.csv")).expect("dirs");
+    assert!(dirs.starts_with("n1,n2,gamma,opening\n"), "{dirs}");
+    let _ = fs::remove_dir_all(&dir);
+}
