@@ -16,7 +16,7 @@
 //! | microplane model | [`microplane`] | eqs. 26–47 |
 //! | elasto-plasticity | [`plasticity`] (both models as one), [`material`] (one constructor) | eqs. 48–68, Table 2 |
 //! | material point | [`driver`] (mixed control, Newton, post-processing) | §4.3 |
-//! | files (feature `io`, on by default) | `dem` (DEM contact CSV), `driver::LoadPath::{from_toml, from_json, to_toml}` | eq. 12 input |
+//! | files (feature `io`, on by default) | `dem` (DEM contact CSV), `driver::LoadPath::{from_toml, from_json, to_toml}`, `input` (whole files read with a size cap) | eq. 12 input |
 //!
 //! | paper | item |
 //! |---|---|
@@ -44,6 +44,8 @@ pub mod dem;
 pub mod driver;
 pub mod elasticity;
 pub mod granular;
+#[cfg(feature = "io")]
+pub mod input;
 pub mod material;
 pub mod microplane;
 pub mod plasticity;

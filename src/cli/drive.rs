@@ -302,8 +302,7 @@ fn summary(
 /// Runs the path, streaming the history to its file, and writes the outputs.
 pub fn run(args: &Args) -> Result<(), Failure> {
     let file = &args.path;
-    let text = std::fs::read_to_string(file)
-        .map_err(|e| Failure::usage(format!("cannot read {}: {e}", file.display())))?;
+    let text = mohr_core::input::read_to_string(file).map_err(|e| Failure::usage(e.to_string()))?;
     let input = parse(file, &text)?;
     let law = law(file, &input.material)?;
     let (rule_name, origin) = match (&args.rule, &input.rule) {

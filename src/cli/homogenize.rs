@@ -8,6 +8,7 @@ use super::moduli::num;
 use mohr_core::dem::{self, BranchSource, CellVectors, DemAssembly, DemData, ForceColumns, Volume};
 use mohr_core::elasticity::moduli::VolumetricDeviatoricTangential;
 use mohr_core::granular::Assembly;
+use mohr_core::input;
 use mohr_core::tensor::mandel::{self, Dim, MandelDim, MandelMatrix};
 use mohr_core::{IsotropicFit, NormalTangential, Tensor2};
 use serde_json::{Value, json};
@@ -54,11 +55,8 @@ fn volume(args: &Args) -> Result<Volume, Failure> {
     }
     if let Some(path) = &args.cell {
         let name = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| {
-            Failure::usage(format!(
-                "{name}: cannot read the cell sidecar: {e}; check the path"
-            ))
-        })?;
+        let text = input::read_to_string(path)
+            .map_err(|e| Failure::usage(format!("the cell sidecar {e}")))?;
         return CellVectors::from_json(&text, &name)
             .map(Volume::Cell)
             .map_err(|e| Failure::usage(e.to_string()));

@@ -2,6 +2,7 @@
 //! module per subcommand (and `common`, the helper that runs the binary).
 
 mod cli;
+mod cli_caps;
 mod cli_drive;
 mod cli_elastic;
 mod cli_rules;

@@ -1,6 +1,8 @@
 //! A cap on the length of one line of a CSV input, so that an endless input
 //! without newlines (a stream of zero bytes) is refused with the line it is
-//! on instead of growing the record buffer until the allocation fails.
+//! on instead of growing the record buffer until the allocation fails. The
+//! inputs read whole (the cell sidecar, the load paths) have a cap on their
+//! size instead, [`crate::input::MAX_FILE`].
 
 use std::io::{self, Read};
 
