@@ -216,6 +216,56 @@ fn a_run_that_fails_keeps_the_earlier_result_and_writes_the_steps_done_apart() {
     let _ = fs::remove_dir_all(&dir);
 }
 
+/// Issue 10, found by the property of `drive_property`: the Newton update
+/// moved the strain-controlled components by the rounding of the linear
+/// solve (ε11 ended 2.2e-16 off its target 1.1687931785228486e-3). They are
+/// now set, not solved for: exactly the target at the end of a first segment.
+#[test]
+fn strain_controlled_components_end_exactly_at_their_targets() {
+    let dir = scratch("exact");
+    let segment = "steps = 1\nstrain = { \"11\" = 0.0011687931785228486, \"13\" = 3.757268204693335e-6, \"22\" = 0.0, \"23\" = 0.0, \"33\" = 0.0 }\nstress = { \"12\" = 3000.0 }";
+    fs::create_dir_all(&dir).expect("scratch dir");
+    let file = dir.join("exact.toml");
+    fs::write(
+        &file,
+        format!(
+            "name = \"exact\"\n[material]\nyoung = 30000.0\npoisson = 0.0\nfriction = 0.5\n[[segment]]\n{segment}\n"
+        ),
+    )
+    .expect("write path");
+    let out = dir.join("out");
+    let o = drive_into(&file, &out, &["--rule", "bazant-oh:21"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let history = fs::read_to_string(out.join("exact.history.csv")).expect("history");
+    assert_eq!(column(&history, "eps11"), [0.0011687931785228486]);
+    for zero in ["eps22", "eps33", "eps23"] {
+        assert_eq!(column(&history, zero), [0.0], "{zero}");
+    }
+    let _ = fs::remove_dir_all(&dir);
+}
+
+/// Issue 10, found by the property of `drive_property`: a path with no
+/// stress-controlled component and a strain whose stress overflows (ε33 =
+/// 8.856e188 makes the yield function's squares overflow) ended exit 0
+/// with NaN stresses: no residual to miss. A non-finite stress is no
+/// solution: exit 1, nothing written but the (empty) steps done apart.
+#[test]
+fn a_stress_that_overflows_is_a_failure_not_exit_0() {
+    let dir = scratch("overflow");
+    let file = path_file(
+        &dir,
+        "overflow",
+        "steps = 1\nstrain = { \"11\" = 0.0, \"22\" = 0.0, \"33\" = 8.85616926825544e188, \"12\" = 0.0, \"13\" = 0.0, \"23\" = 0.0 }",
+    );
+    let out = dir.join("out");
+    let o = drive_into(&file, &out, &[]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("step 1 (segment 1) did not converge"), "{err}");
+    assert!(!out.join("overflow.history.csv").exists());
+    let _ = fs::remove_dir_all(&dir);
+}
+
 /// Issue 10, findings 5 and 8: outputs that cannot be written are refused
 /// before the computation (a regular file as --out; a directory where one of
 /// the two files goes, which left the history replaced and the directions

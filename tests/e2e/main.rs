@@ -7,5 +7,6 @@ mod cli_drive;
 mod cli_elastic;
 mod cli_rules;
 mod common;
+mod drive_property;
 mod example43;
 mod report;

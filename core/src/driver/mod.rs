@@ -34,7 +34,7 @@ mod scale;
 
 pub use distribution::{Distribution, DistributionError, Measure, Peak, angle_to_axis};
 pub use history::{History, Record};
-pub use newton::{DriveError, Observer, Sink, drive, stream};
+pub use newton::{DriveError, Observer, STRAIN_ROUNDING, Sink, drive, stream};
 pub use options::{Options, OptionsError};
 pub use path::{LoadPath, PathError, Resolved, Segment, standard};
 pub use scale::stress_scale;

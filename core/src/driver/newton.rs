@@ -141,6 +141,13 @@ where
     let mut c = MandelMatrix::<M>::zeros();
     for it in 0..=options.max_iterations {
         let sigma = model.stress_tangent(from, &eps, to, &mut c);
+        if sigma.iter().any(|x| !x.is_finite()) {
+            // An overflowing stress (a strain beyond the range of the
+            // moduli) is no solution, whatever the residual on the
+            // stress-controlled components says: a path with none used to
+            // end `Ok` with NaN stresses.
+            return Err(f64::INFINITY);
+        }
         let mut r = MandelVector::<M>::zeros();
         for a in 0..M {
             if stress_controlled[a] {
@@ -181,7 +188,17 @@ where
             }
         }
         match solve(&c, &(-r)) {
-            Some(d) if d.iter().all(|x| x.is_finite()) => eps += d,
+            // Only the free components move: the solve's rounding would
+            // otherwise shift a strain-controlled one off its target (its
+            // unit row and zero residual make its increment zero only in
+            // exact arithmetic).
+            Some(d) if d.iter().all(|x| x.is_finite()) => {
+                for a in 0..M {
+                    if stress_controlled[a] {
+                        eps[a] += d[a];
+                    }
+                }
+            }
             _ => return Err(best),
         }
     }
@@ -385,6 +402,17 @@ where
     Ok(history)
 }
 
+/// How far, relative to $\max(|y|, |y_0|)$, a strain-controlled tensor
+/// component can be from its target $y$ at the end of its segment (started
+/// at $y_0$): $3\,\epsilon_{\text{mach}}$. The step's target is
+/// $\mathrm{fl}(y_0 + \mathrm{fl}(y - y_0))$ in Mandel components, within
+/// $u(|y_0| + 2|y|)$ of $y$ ($u = \epsilon_{\text{mach}}/2$, the unit
+/// roundoff), and the $\sqrt2$ of the shear components, on the way in and
+/// the way out, adds $2u|y|$: at most $5u\max(|y|, |y_0|)$ in all, so $6u$
+/// leaves a margin. The diagonal components have no scaling; a path's first
+/// segment ($y_0 = 0$) meets its targets exactly in Mandel components.
+pub const STRAIN_ROUNDING: f64 = 3.0 * f64::EPSILON;
+
 /// Runs `path` on `model` from the virgin state and returns its [`History`]:
 /// the one entry point of the driver (`mohr drive`, the §4.3 study, the
 /// report; [`stream`] is the same run without keeping the records). `observer`, if given, is called after each converged step with
@@ -394,7 +422,8 @@ where
 ///
 /// # Contract
 /// `Ok` means every step converged: each strain-controlled component equals
-/// its target, and each stress-controlled one is met to
+/// its target (to the rounding of the linear interpolation and of the Mandel
+/// scaling, [`STRAIN_ROUNDING`]), and each stress-controlled one is met to
 /// [`Options::tolerance`] × [`stress_scale`], a scale fixed by the material
 /// and the path (so a state that runs away from stresses it cannot carry is
 /// never accepted). Anything else is an `Err`; no partial `Ok`.
