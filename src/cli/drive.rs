@@ -30,7 +30,9 @@
 //! - exit 0: `STEM.history.csv` ([`mohr_core::driver::History::to_csv`]) and
 //!   `STEM.directions.csv` (final γ and opening per direction), both
 //!   replaced together — each is written in full to a temporary file first,
-//!   and only then are both renamed over their targets. The history is
+//!   and only then are both renamed over their targets; then the
+//!   `STEM.incomplete.*.csv` of an earlier failed run, now superseded, are
+//!   removed, and the summary line says so. The history is
 //!   streamed to its temporary file as the steps converge, so memory does
 //!   not grow with the number of steps ([`mohr_core::driver::stream`]).
 //! - a step that does not converge (exit 1), or SIGINT / SIGTERM (exit 130):
@@ -241,6 +243,26 @@ fn publish(
     Ok(targets)
 }
 
+/// Removes the `STEM.incomplete.*.csv` of an earlier failed run, superseded
+/// by the complete result just published; returns what to add to the
+/// summary line (empty when there was none).
+fn remove_stale(dir: &Path, stem: &str) -> String {
+    let mut said = String::new();
+    for kind in ["history", "directions"] {
+        let stale = dir.join(format!("{stem}.incomplete.{kind}.csv"));
+        if stale.is_file() {
+            said += &match std::fs::remove_file(&stale) {
+                Ok(()) => format!("; removed {} of an earlier failed run", stale.display()),
+                Err(e) => format!(
+                    "; kept {} of an earlier failed run (cannot remove it: {e})",
+                    stale.display()
+                ),
+            };
+        }
+    }
+    said
+}
+
 /// What the sink saw: steps, their Newton iterations, the last record and
 /// the state it ends in.
 struct Seen {
@@ -378,7 +400,9 @@ pub fn run(args: &Args) -> Result<(), Failure> {
     match outcome {
         Ok(_) => {
             let files = publish(dir, &stem, "", (csv, tmp), &seen.state)?;
-            super::print_out(&summary(&seen, points, &rule_name, &files))
+            let mut line = summary(&seen, points, &rule_name, &files);
+            line.insert_str(line.len() - 1, &remove_stale(dir, &stem));
+            super::print_out(&line)
         }
         Err(e @ DriveError::Diverged { .. }) => {
             let files = publish(dir, &stem, ".incomplete", (csv, tmp), &seen.state)?;

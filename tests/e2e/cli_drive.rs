@@ -216,6 +216,44 @@ fn a_run_that_fails_keeps_the_earlier_result_and_writes_the_steps_done_apart() {
     let _ = fs::remove_dir_all(&dir);
 }
 
+/// Issue 10: a later successful run removes the `STEM.incomplete.*.csv` of an
+/// earlier failed run of the same stem (superseded by the complete result),
+/// and says so; other files in --out stay.
+#[test]
+fn a_successful_run_removes_the_stale_incomplete_files_and_says_so() {
+    let dir = scratch("stale");
+    let file = path_file(&dir, "point", TENSION);
+    let out = dir.join("out");
+    fs::create_dir_all(&out).expect("out");
+    fs::write(out.join("other.incomplete.history.csv"), "not ours\n").expect("write");
+    assert_eq!(drive_into(&file, &out, &[]).status.code(), Some(1));
+    assert!(out.join("point.incomplete.history.csv").is_file());
+    let file = path_file(&dir, "point", &shear(5));
+    let o = drive_into(&file, &out, &[]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let said = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(said.lines().count(), 1, "one line: {said}");
+    for kind in ["history", "directions"] {
+        let stale = out.join(format!("point.incomplete.{kind}.csv"));
+        assert!(
+            said.contains(&format!(
+                "removed {} of an earlier failed run",
+                stale.display()
+            )),
+            "{said}"
+        );
+    }
+    assert_eq!(
+        names(&out),
+        [
+            "other.incomplete.history.csv",
+            "point.directions.csv",
+            "point.history.csv"
+        ]
+    );
+    let _ = fs::remove_dir_all(&dir);
+}
+
 /// Issue 10, found by the property of `drive_property`: the Newton update
 /// moved the strain-controlled components by the rounding of the linear
 /// solve (ε11 ended 2.2e-16 off its target 1.1687931785228486e-3). They are
