@@ -2,6 +2,30 @@
 //! subcommand lives in its own module; errors become one line on stderr and
 //! exit code 2 (bad arguments or input), 1 (a failure while running) or 130
 //! (a run stopped by SIGINT or SIGTERM).
+//!
+//! # The contract of every command
+//! The same as README's "What each command guarantees"; each sentence and
+//! the test (in `tests/e2e/`, one binary, `cargo test --test e2e MODULE::`)
+//! that backs it:
+//!
+//! | command | guarantee | test |
+//! |---|---|---|
+//! | all | exit 0: every number printed or written is finite (no `NaN`, `inf`, JSON `null`) | `contract::every_number_printed_on_exit_0_is_finite`, `drive_property` |
+//! | all | a stdout closed early is not an error (exit 0) | `contract::a_stdout_closed_early_is_not_an_error` |
+//! | all | exit 2: bad input refused before anything is computed; one line `mohr: …` on stderr, nothing on stdout, no file created or replaced | `contract::exit_2_prints_nothing_and_writes_nothing_for_every_command`, `cli::a_bad_dimension_exits_2_with_one_line_naming_the_allowed_values` |
+//! | all | inputs read whole are refused beyond [`mohr_core::input::MAX_FILE`] bytes (16 MiB), with the file, the bytes read and the fix; CSV lines beyond 1 MiB | `cli_caps::*`; the CSV line: `an_endless_line_is_refused_with_its_number` in `core/tests/spec/dem.rs` |
+//! | all | exit 1: a failure while running, one line saying which | `cli_drive::a_run_that_fails_keeps_the_earlier_result_and_writes_the_steps_done_apart`, `drive_property` |
+//! | `fabric` | exit 0: every coefficient of eqs. 6–7 derived exactly and equal to its target; exit 1 (after printing, marked `FAILED`) otherwise | `cli::fabric_prints_the_exact_coefficients`, `cli::fabric_json_is_valid_and_complete`; the exit 1 is unreachable while the identities hold |
+//! | `rules` | `show` prints the stored points and weights bit for bit | `cli_rules::show_prints_the_stored_values_bit_for_bit`, `cli_rules::show_csv_has_one_unit_point_per_row_and_weights_summing_to_one` |
+//! | `rules` | `check` exits 0 only if the errors confirm the certified degree (or none is claimed), else 1 after the table | `cli_rules::check_prints_the_errors_and_the_certified_degree`, `cli_rules::check_scales_with_the_rule_and_refuses_what_it_cannot_do`; every shipped rule confirms its degree, so the exit 1 is unreachable from the CLI |
+//! | `moduli` | every constant printed is finite and normal (else exit 2 naming the input); the E and ν typed print as typed; a conversion that does not exist says `not available` under `--to all`, is an exit 2 when asked for | `cli_elastic::moduli_refuse_what_they_cannot_represent`, `cli_elastic::out_of_range_nu_exits_2_with_one_line_pointing_to_vdt`, `contract::every_number_printed_on_exit_0_is_finite` |
+//! | `homogenize` | every row read, none skipped (malformed, non-finite, self- and duplicate contacts are exit 2); an overflow is an exit 2 naming its columns; a singular fabric warns | `cli_elastic::homogenize_a_lattice_in_text_and_json`, `cli_elastic::malformed_csvs_exit_2_naming_file_line_and_column`, `cli_elastic::homogenize_refuses_overflow_and_warns_of_a_singular_fabric`, `core/tests/spec/dem.rs` |
+//! | `report` | `DIR/index.md` and the figures written, each by a rename; the same bytes on every run; a `DIR` it does not own is exit 2, nothing written | `report::binary_writes_the_report`, `report::committed_report_is_current`, `cli::report_refuses_a_directory_it_does_not_own` |
+//! | `report` | a check that does not hold reads `**fails**` in the report, exit 0; the suite keeps every check holding | `mohr-verify`'s `evidence` tests |
+//! | `drive` | exit 0: each strain-controlled component at its target to [`mohr_core::driver::STRAIN_ROUNDING`], each stress-controlled one to `Options::tolerance` × [`mohr_core::driver::stress_scale`]; a non-finite stress is exit 1 | `drive_property::exit_zero_means_every_prescribed_component_is_met`, `cli_drive::strain_controlled_components_end_exactly_at_their_targets`, `cli_drive::a_stress_that_overflows_is_a_failure_not_exit_0` |
+//! | `drive` | exit 0: history and directions replaced together; stale `STEM.incomplete.*.csv` removed, said in the summary | `cli_drive::uniaxial_compression_file_writes_history_and_directions_equal_to_the_library_run`, `cli_drive::a_successful_run_removes_the_stale_incomplete_files_and_says_so` |
+//! | `drive` | exit 1 / 130: the steps done in `STEM.incomplete.*.csv`, an earlier result never replaced, no temporary left | `cli_drive::a_run_that_fails_keeps_the_earlier_result_and_writes_the_steps_done_apart`, `cli_drive::sigterm_keeps_the_steps_done_and_leaves_no_temporary`, `drive_property` |
+//! | `drive` | exit 2 before any computation: material, rule, `--out`, more than 10⁶ steps without `--allow-large` | `cli_drive::bad_material_exits_2_naming_file_and_field_and_writes_nothing`, `cli_drive::outputs_and_rules_are_checked_before_the_run`, `cli_drive::a_path_too_long_is_refused_unless_asked` |
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;

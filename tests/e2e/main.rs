@@ -7,6 +7,7 @@ mod cli_drive;
 mod cli_elastic;
 mod cli_rules;
 mod common;
+mod contract;
 mod drive_property;
 mod example43;
 mod report;
