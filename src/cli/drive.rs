@@ -51,7 +51,9 @@
 //! - exit 0: `STEM.history.csv` ([`mohr_core::driver::History::to_csv`]) and
 //!   `STEM.directions.csv` (final γ and opening per direction), both
 //!   replaced together — each is written in full to a temporary file first,
-//!   and only then are both renamed over their targets. The history is
+//!   and only then are both renamed over their targets; then the
+//!   `STEM.incomplete.*.csv` of an earlier failed run, now superseded, are
+//!   removed, and the summary line says so. The history is
 //!   streamed to its temporary file as the steps converge, so memory does
 //!   not grow with the number of steps ([`mohr_core::driver::stream`]).
 //! - a step that does not converge (exit 1), or SIGINT / SIGTERM (exit 130):
@@ -381,6 +383,26 @@ where
     Ok(targets)
 }
 
+/// Removes the `STEM.incomplete.*.csv` of an earlier failed run, superseded
+/// by the complete result just published; returns what to add to the
+/// summary line (empty when there was none).
+fn remove_stale(dir: &Path, stem: &str) -> String {
+    let mut said = String::new();
+    for kind in ["history", "directions"] {
+        let stale = dir.join(format!("{stem}.incomplete.{kind}.csv"));
+        if stale.is_file() {
+            said += &match std::fs::remove_file(&stale) {
+                Ok(()) => format!("; removed {} of an earlier failed run", stale.display()),
+                Err(e) => format!(
+                    "; kept {} of an earlier failed run (cannot remove it: {e})",
+                    stale.display()
+                ),
+            };
+        }
+    }
+    said
+}
+
 /// What the sink saw: steps, their Newton iterations, the last record and
 /// the state it ends in.
 struct Seen<const D: usize, const M: usize> {
@@ -456,8 +478,7 @@ where
 /// Runs the path, streaming the history to its file, and writes the outputs.
 pub fn run(args: &Args) -> Result<(), Failure> {
     let file = &args.path;
-    let text = std::fs::read_to_string(file)
-        .map_err(|e| Failure::usage(format!("cannot read {}: {e}", file.display())))?;
+    let text = mohr_core::input::read_to_string(file).map_err(|e| Failure::usage(e.to_string()))?;
     let input = parse(file, &text)?;
     let path = LoadPath {
         name: input.name,
@@ -558,7 +579,9 @@ where
     match outcome {
         Ok(_) => {
             let files = publish(dir, &stem, "", (csv, tmp), &seen.state)?;
-            super::print_out(&summary(&seen, &model, points, rule_name, &files))
+            let mut line = summary(&seen, &model, points, rule_name, &files);
+            line.insert_str(line.len() - 1, &remove_stale(dir, &stem));
+            super::print_out(&line)
         }
         Err(e @ DriveError::Diverged { .. }) => {
             let files = publish(dir, &stem, ".incomplete", (csv, tmp), &seen.state)?;

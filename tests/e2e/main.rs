@@ -2,11 +2,14 @@
 //! module per subcommand (and `common`, the helper that runs the binary).
 
 mod cli;
+mod cli_caps;
 mod cli_drive;
 mod cli_drive_2d;
 mod cli_drive_golden;
 mod cli_elastic;
 mod cli_rules;
 mod common;
+mod contract;
+mod drive_property;
 mod example43;
 mod report;
