@@ -35,9 +35,7 @@ pub fn fabric_tensor(dim: usize, order: usize) -> Result<ExactTensor, ExactError
 /// $D^4$ exceeds [`MAX_ENTRIES`](crate::tensor::MAX_ENTRIES).
 pub fn mean_nn(dim: usize) -> Result<ExactTensor, ExactError> {
     check_dim(dim)?;
-    let n = normal_projection(dim)?;
-    let nn = FullTensor::from_fn(dim, 4, |i| n.at(&[i[0], i[1]]) * n.at(&[i[2], i[3]]))?;
-    Ok(nn.map(Poly::sphere_mean))
+    Ok(normal_product(dim)?.map(Poly::sphere_mean))
 }
 
 /// The exact mean $\langle\mathbf T^T\cdot\mathbf T\rangle$ (eqs. 5, 7b):
@@ -51,14 +49,25 @@ pub fn mean_nn(dim: usize) -> Result<ExactTensor, ExactError> {
 /// $D^4$ exceeds [`MAX_ENTRIES`](crate::tensor::MAX_ENTRIES).
 pub fn mean_tt(dim: usize) -> Result<ExactTensor, ExactError> {
     check_dim(dim)?;
+    Ok(tangential_product(dim)?.map(Poly::sphere_mean))
+}
+
+/// $\mathbf N\otimes\mathbf N$ (eqs. 5, 7a), $N_{ij}N_{kl} = n_in_jn_kn_l$, as polynomials in $\mathbf n$.
+pub(crate) fn normal_product(dim: usize) -> Result<FullTensor<Poly>, ExactError> {
+    let n = normal_projection(dim)?;
+    FullTensor::from_fn(dim, 4, |i| n.at(&[i[0], i[1]]) * n.at(&[i[2], i[3]]))
+}
+
+/// $\mathbf T^T\cdot\mathbf T$ (eqs. 5, 7b), $\sum_m T^T_{ijm}T_{mkl}$, as polynomials in $\mathbf n$
+/// (of degree 6; on the sphere it is $\operatorname{sym}(\mathbf n\,\delta\,\mathbf n) - \mathbf n^{\otimes 4}$).
+pub(crate) fn tangential_product(dim: usize) -> Result<FullTensor<Poly>, ExactError> {
     let t = tangential_projection(dim)?;
     let tt = tangential_transpose(dim)?;
-    let product = FullTensor::from_fn(dim, 4, |i| {
+    FullTensor::from_fn(dim, 4, |i| {
         (0..dim).fold(Poly::zero(dim), |acc, m| {
             &acc + &(tt.at(&[i[0], i[1], m]) * t.at(&[m, i[2], i[3]]))
         })
-    })?;
-    Ok(product.map(Poly::sphere_mean))
+    })
 }
 
 /// $1 \le D \le$ [`MAX_ENTRIES`](crate::tensor::MAX_ENTRIES) (the exponent array has $D$ slots).

@@ -60,6 +60,7 @@ pub mod fabric;
 pub mod fig4;
 pub mod markdown;
 pub mod moments;
+pub mod network;
 pub mod numeric;
 mod poly;
 pub mod ratio;

@@ -23,7 +23,6 @@ pub(crate) struct Poly {
 
 impl Poly {
     /// The constant `c`.
-    #[cfg(test)]
     pub(crate) fn constant(dim: usize, c: BigRational) -> Self {
         let mut terms = BTreeMap::new();
         if !c.is_zero() {

@@ -2,4 +2,5 @@
 
 mod battery;
 mod evidence;
+mod network;
 mod rules_fabric;
