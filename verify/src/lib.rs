@@ -21,6 +21,7 @@
 //! | Fig. 4: $C_N/E$, $C_T/E$ over $\nu$ | [`fig4::fig4_rows`], [`fig4::fig4_csv`] |
 //! | V–D–T split (Bažant–Gambarova; Carol–Jirásek–Bažant 2001) | [`vdt::vdt_relations`], [`vdt::vdt_from_lame`] |
 //! | eqs. 53–68, Table 2: tangents, Kuhn–Tucker, Newton order as measurements with their tolerances | [`evidence`] |
+//! | eq. 16 = eq. 47 calibrated (issue 11): the order-$K$ deviatoric expansion of a rational network reproduces its Voigt tensor exactly for $K \ge 4$ | [`network::voigt_comparison`], [`network::Expansion`], [`network::deviator`], [`network::RationalNetwork`] |
 //! | eqs. 48–68: one property battery for every elasto-plastic model (random laws, paths, rules, rotations) | [`battery`] |
 //!
 //! The coefficients are derived, never typed in: each entry of a tensor product

@@ -45,9 +45,20 @@
 //! equals the network's to rounding: degree **6** for order 2 (then the continuum
 //! itself differs by $\operatorname{dev}\mathbf M_4$), **8** for order 4, **10** for order 6
 //! ([`required_rule_degree`]).
+//!
+//! ```
+//! use mohr_verify::network::{RationalNetwork, voigt_comparison};
+//!
+//! let network = RationalNetwork::random(3, 5, 7)?;
+//! assert!(voigt_comparison(&network, 4)?.holds());
+//! // Order 2 misses the fourth-order anisotropy of five random contacts.
+//! assert!(!voigt_comparison(&network, 2)?.holds());
+//! # Ok::<(), mohr_verify::ExactError>(())
+//! ```
 
 use std::collections::BTreeMap;
 
+use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 use rand::{RngExt, SeedableRng};
@@ -222,19 +233,23 @@ impl RationalNetwork {
     /// ($\frac1N\sum_c$ for [`Weighting::Count`]), $\mathbf n^{\mathbf a} = n_1^{a_1}\cdots n_D^{a_D}$; exponents
     /// beyond $D$ are ignored.
     pub fn monomial_moment(&self, weighting: Weighting, exps: &[u32]) -> BigRational {
-        let sum = self.contacts.iter().fold(BigRational::zero(), |acc, c| {
+        // Summed as one unreduced fraction, reduced once: one gcd instead of one per contact.
+        let (mut num, mut den) = (BigInt::zero(), BigInt::one());
+        for c in &self.contacts {
             let w = match weighting {
                 Weighting::Count => BigRational::one(),
                 Weighting::Normal => c.normal_weight.clone(),
                 Weighting::Tangential => c.tangential_weight.clone(),
             };
-            let value = c
-                .normal
-                .iter()
-                .zip(exps)
-                .fold(w, |p, (x, &a)| p * pow(x, a));
-            acc + value
-        });
+            let (mut p, mut q) = (w.numer().clone(), w.denom().clone());
+            for (x, &a) in c.normal.iter().zip(exps) {
+                p *= x.numer().pow(a);
+                q *= x.denom().pow(a);
+            }
+            num = num * &q + p * &den;
+            den *= q;
+        }
+        let sum = BigRational::new(num, den);
         match weighting {
             Weighting::Count => sum / BigRational::from_integer(self.contacts.len().into()),
             Weighting::Normal | Weighting::Tangential => sum / &self.volume,
@@ -331,10 +346,6 @@ pub(crate) fn exponents(dim: usize, idx: &[usize]) -> Vec<u32> {
         exps[i] += 1;
     }
     exps
-}
-
-fn pow(x: &BigRational, a: u32) -> BigRational {
-    (0..a).fold(BigRational::one(), |p, _| p * x)
 }
 
 fn check_dim(dim: usize) -> Result<(), ExactError> {

@@ -67,6 +67,18 @@ impl Poly {
             .fold(BigRational::zero(), |acc, (e, c)| acc + c * moment(e))
     }
 
+    /// The exact mean $\langle p\,q\rangle$ over $S^{D-1}$ without expanding the product,
+    /// $\sum_a p_a\big(\sum_b q_b\,\langle n^{a+b}\rangle\big)$: with $q$'s coefficients small and $p$'s
+    /// large, only one large multiplication per term of $p$.
+    pub(crate) fn mean_product(&self, q: &Self) -> BigRational {
+        self.terms.iter().fold(BigRational::zero(), |acc, (a, pa)| {
+            let inner = q.terms.iter().fold(BigRational::zero(), |s, (b, qb)| {
+                s + qb * moment(&monomial_product(a, b))
+            });
+            acc + pa * inner
+        })
+    }
+
     fn accumulate(&mut self, exps: Vec<u32>, c: BigRational) {
         let slot = self.terms.entry(exps).or_insert_with(BigRational::zero);
         *slot += c;
@@ -147,5 +159,7 @@ mod tests {
         // <(x + 2)^2> = <x^2> + 4 = 13/3
         let p = &n[0] + &Poly::constant(d, r(2, 1));
         assert_eq!((&p * &p).sphere_mean(), r(13, 3));
+        let q = &(&n[1] * &n[1]) - &p;
+        assert_eq!(p.mean_product(&q), (&p * &q).sphere_mean());
     }
 }

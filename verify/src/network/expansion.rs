@@ -150,7 +150,7 @@ impl Expansion {
 
     /// The exact mean $\langle f\,p\rangle$ over $S^{D-1}$.
     pub(crate) fn mean_times(&self, p: &Poly) -> BigRational {
-        (&self.density * p).sphere_mean()
+        self.density.mean_product(p)
     }
 }
 
