@@ -44,7 +44,11 @@
 //! `Certificate`) integrates it exactly, so the model's Voigt tensor on the rule
 //! equals the network's to rounding: degree **6** for order 2 (then the continuum
 //! itself differs by $\operatorname{dev}\mathbf M_4$), **8** for order 4, **10** for order 6
-//! ([`required_rule_degree`]).
+//! ([`required_rule_degree`]). The degree is needed, not only sufficient: the
+//! integrand's top homogeneous part $(\mathbf D_{(K)}\cdot\mathbf n^{\otimes K})\,n_in_jn_kn_l$ has a non-zero
+//! harmonic of degree $K + 4$ for a generic network (shown exactly by
+//! [`top_harmonic_is_present`]; it vanishes when $\mathbf D_{(K)} = 0$, e.g. for a network
+//! isotropic to order $K$).
 //!
 //! ```
 //! use mohr_verify::network::{RationalNetwork, voigt_comparison};
@@ -74,7 +78,7 @@ mod traceless;
 pub use expansion::{Expansion, MAX_ORDER, kanatani_factor};
 pub use identity::{
     MomentPair, TensorPair, VoigtComparison, reproduced_moments, required_rule_degree,
-    voigt_comparison,
+    top_harmonic_is_present, voigt_comparison,
 };
 pub use traceless::{deviator, is_symmetric, trace};
 

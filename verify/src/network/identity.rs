@@ -3,9 +3,11 @@
 
 use std::collections::BTreeMap;
 
+use num_bigint::BigInt;
 use num_rational::BigRational;
+use num_traits::{One, Zero};
 
-use super::{Expansion, RationalNetwork, Weighting};
+use super::{Expansion, RationalNetwork, Weighting, deviator, exponents, symmetric_from_fn};
 use crate::ExactError;
 use crate::fabric::{normal_product, tangential_product};
 use crate::poly::Poly;
@@ -17,6 +19,58 @@ use crate::tensor::{ExactTensor, FullTensor};
 /// (see the [module docs](super)).
 pub const fn required_rule_degree(order: usize) -> usize {
     order + 4
+}
+
+/// Whether the entry $(i,j,k,l)$ = `slots` of the order-$K$ integrand $f(\mathbf n)\,\mathbf n^{\otimes 4}$ has a
+/// non-zero spherical harmonic of degree $K + 4$, which makes degree $K + 4$ necessary, not only
+/// sufficient, for a rule to reproduce it. Only the top homogeneous part
+/// $(\mathbf D_{(K)}\cdot\mathbf n^{\otimes K})\,n_in_jn_kn_l = \mathbf Q\cdot\mathbf n^{\otimes(K+4)}$ can carry that degree (the lower
+/// terms of $f$ give degrees $\le K + 2$), and its degree-$(K+4)$ harmonic is
+/// $\operatorname{dev}\mathbf Q\cdot\mathbf n^{\otimes(K+4)}$, zero if and only if $\operatorname{dev}\mathbf Q = 0$. Here
+/// $Q_{\mathbf a} = \binom{K}{\mathbf a-\mathbf e}D_{(K),\mathbf a-\mathbf e}\big/\binom{K+4}{\mathbf a}$ (multinomials; $\mathbf e$ the exponents of
+/// $n_in_jn_kn_l$, zero unless $\mathbf a \ge \mathbf e$). The top part of $f\,\mathbf T^T\cdot\mathbf T$ is
+/// $-(\mathbf D_{(K)}\cdot\mathbf n^{\otimes K})\,n_in_jn_kn_l$ on the sphere, so the answer holds for it too.
+///
+/// # Errors
+/// [`ExactError::OutOfRange`] if a slot is $\ge D$; as [`deviator`](super::deviator).
+pub fn top_harmonic_is_present(f: &Expansion, slots: [usize; 4]) -> Result<bool, ExactError> {
+    let dim = f.dim();
+    if slots.iter().any(|&s| s >= dim) {
+        return Err(ExactError::OutOfRange {
+            name: "an index of the integrand entry",
+            value: format!("{slots:?}"),
+            allowed: "indices below the dimension D",
+        });
+    }
+    let top = f.coefficient(f.order()).ok_or(ExactError::WrongOrder {
+        expected: f.order(),
+        found: 0,
+    })?;
+    let e = exponents(dim, &slots);
+    let q = symmetric_from_fn(dim, f.order() + 4, |idx| {
+        let a = exponents(dim, idx);
+        if a.iter().zip(&e).any(|(x, y)| x < y) {
+            return BigRational::zero();
+        }
+        let b: Vec<u32> = a.iter().zip(&e).map(|(x, y)| x - y).collect();
+        let tuple: Vec<usize> = b
+            .iter()
+            .enumerate()
+            .flat_map(|(i, &n)| std::iter::repeat_n(i, n as usize))
+            .collect();
+        top.at(&tuple) * multinomial(&b) / multinomial(&a)
+    })?;
+    Ok(!deviator(&q)?.is_zero())
+}
+
+/// $\binom{|\mathbf a|}{\mathbf a} = |\mathbf a|!/\prod_i a_i!$.
+fn multinomial(a: &[u32]) -> BigRational {
+    let fact = |n: u32| (1..=n).fold(BigInt::one(), |p, k| p * k);
+    let total: u32 = a.iter().sum();
+    BigRational::new(
+        fact(total),
+        a.iter().fold(BigInt::one(), |p, &k| p * fact(k)),
+    )
 }
 
 /// The model's tensor and the network's, entry by entry.

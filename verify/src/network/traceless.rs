@@ -1,6 +1,7 @@
 //! The traceless (deviatoric) part of a fully symmetric tensor in $D$ dimensions,
 //! derived for every order and proved traceless exactly for orders 2, 4, 6 by the tests.
 
+use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Zero};
 
@@ -28,6 +29,14 @@ pub fn is_symmetric(t: &ExactTensor) -> bool {
 /// # Errors
 /// [`ExactError::WrongOrder`] for order $< 2$.
 pub fn trace(t: &ExactTensor) -> Result<ExactTensor, ExactError> {
+    contract_last_pair(t)
+}
+
+/// [`trace`] for any entry type with a zero and a sum.
+fn contract_last_pair<T>(t: &FullTensor<T>) -> Result<FullTensor<T>, ExactError>
+where
+    T: Zero + for<'a> std::ops::Add<&'a T, Output = T>,
+{
     let k = t.order();
     if k < 2 {
         return Err(ExactError::WrongOrder {
@@ -38,7 +47,7 @@ pub fn trace(t: &ExactTensor) -> Result<ExactTensor, ExactError> {
     let mut full = vec![0; k];
     FullTensor::from_fn(t.dim(), k - 2, |idx| {
         full[..k - 2].copy_from_slice(idx);
-        (0..t.dim()).fold(BigRational::zero(), |acc, s| {
+        (0..t.dim()).fold(T::zero(), |acc, s| {
             full[k - 2] = s;
             full[k - 1] = s;
             acc + t.at(&full)
@@ -78,9 +87,22 @@ pub fn deviator(t: &ExactTensor) -> Result<ExactTensor, ExactError> {
         });
     }
     let (dim, k) = (t.dim(), t.order());
-    let mut traces = vec![t.clone()];
+    // On integers: A = A'/L with L the lcm of the denominators, so that the sums below
+    // need no gcd; each S_m is divided by L once.
+    let lcm = t.entries().iter().fold(BigInt::one(), |l, x| {
+        if (&l % x.denom()).is_zero() {
+            l
+        } else {
+            // lcm(l, q) = l·q/gcd(l, q), the gcd from reducing l/q.
+            let reduced_q = BigRational::new(l.clone(), x.denom().clone())
+                .denom()
+                .clone();
+            l * reduced_q
+        }
+    });
+    let mut traces = vec![t.map(|x| x.numer() * (&lcm / x.denom()))];
     while traces.len() <= k / 2 {
-        let next = trace(&traces[traces.len() - 1])?;
+        let next = contract_last_pair(&traces[traces.len() - 1])?;
         traces.push(next);
     }
     let mut alpha = vec![BigRational::one()];
@@ -88,6 +110,10 @@ pub fn deviator(t: &ExactTensor) -> Result<ExactTensor, ExactError> {
         let den = BigRational::from_integer((dim + 2 * k - 2 - 2 * m).into());
         alpha.push(-&alpha[m - 1] / den);
     }
+    let alpha: Vec<BigRational> = alpha
+        .into_iter()
+        .map(|a| a / BigRational::from_integer(lcm.clone()))
+        .collect();
     let pairings: Vec<Vec<Pairing>> = (0..=k / 2).map(|m| pairings(k, m)).collect();
     let mut rest = Vec::with_capacity(k);
     symmetric_from_fn(dim, k, |idx| {
@@ -95,12 +121,12 @@ pub fn deviator(t: &ExactTensor) -> Result<ExactTensor, ExactError> {
             let sum = pairings[m]
                 .iter()
                 .filter(|p| p.pairs.iter().all(|&(a, b)| idx[a] == idx[b]))
-                .fold(BigRational::zero(), |s, p| {
+                .fold(BigInt::zero(), |s, p| {
                     rest.clear();
                     rest.extend(p.rest.iter().map(|&r| idx[r]));
                     s + traces[m].at(&rest)
                 });
-            acc + &alpha[m] * sum
+            acc + &alpha[m] * BigRational::from_integer(sum)
         })
     })
 }

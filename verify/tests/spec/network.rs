@@ -14,8 +14,8 @@
 use mohr_verify::ExactError;
 use mohr_verify::network::{
     Expansion, RationalContact, RationalNetwork, Weighting, deviator, is_symmetric,
-    kanatani_factor, reproduced_moments, required_rule_degree, stereographic_point, trace,
-    voigt_comparison,
+    kanatani_factor, reproduced_moments, required_rule_degree, stereographic_point,
+    top_harmonic_is_present, trace, voigt_comparison,
 };
 use mohr_verify::tensor::{ExactTensor, FullTensor, delta};
 use num_bigint::BigInt;
@@ -307,6 +307,38 @@ fn the_deviator_has_its_closed_forms_for_orders_two_and_four() {
                 .unwrap()
                 .is_zero()
         );
+    }
+}
+
+#[test]
+fn the_rule_degree_order_plus_four_is_needed_not_only_sufficient() {
+    // A generic network's integrand f n⊗n⊗n⊗n has a harmonic of degree K + 4 ...
+    for dim in [2, 3] {
+        for order in [2, 4, 6] {
+            for s in 0..2 {
+                let f = Expansion::of(&network(dim, 200 + s), Weighting::Normal, order).unwrap();
+                assert!(
+                    top_harmonic_is_present(&f, [0, 0, 0, 0]).unwrap(),
+                    "D={dim} K={order}"
+                );
+                assert!(
+                    top_harmonic_is_present(&f, [0, 1, 0, 1]).unwrap(),
+                    "D={dim} K={order}"
+                );
+            }
+        }
+        // ... which is absent when D_(K) = 0: the network isotropic to order 4 needs degree 6
+        // only, at order 2 and at order 4 alike (there the two expansions coincide).
+        let iso = isotropic_to_order_four(dim);
+        for order in [2, 4] {
+            let f = Expansion::of(&iso, Weighting::Normal, order).unwrap();
+            assert!(
+                !top_harmonic_is_present(&f, [0, 0, 0, 0]).unwrap(),
+                "D={dim} K={order}"
+            );
+        }
+        let f = Expansion::of(&network(dim, 1), Weighting::Normal, 4).unwrap();
+        assert!(top_harmonic_is_present(&f, [0, 0, 0, dim]).is_err());
     }
 }
 
