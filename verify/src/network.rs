@@ -185,26 +185,23 @@ impl RationalNetwork {
     pub fn random(dim: usize, contacts: usize, seed: u64) -> Result<Self, ExactError> {
         check_dim(dim)?;
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        let mut ratio = |p: std::ops::RangeInclusive<i64>, q: std::ops::RangeInclusive<i64>| {
-            let num = rng.random_range(p);
-            BigRational::new(num.into(), rng.random_range(q).into())
-        };
         let mut list = Vec::with_capacity(contacts);
         for _ in 0..contacts {
-            let point: Vec<BigRational> = (1..dim).map(|_| ratio(-6..=6, 1..=4)).collect();
+            let point: Vec<BigRational> = (1..dim)
+                .map(|_| random_ratio(&mut rng, -6..=6, 4))
+                .collect();
             let mut normal = stereographic_point(&point);
-            let shift = ratio(0..=(dim as i64 - 1), 1..=1).to_integer();
-            normal.rotate_left(shift.to_usize().unwrap_or(0));
-            if ratio(0..=1, 1..=1).is_zero() {
+            normal.rotate_left(rng.random_range(0..dim));
+            if rng.random_bool(0.5) {
                 normal.iter_mut().for_each(|x| *x = -x.clone());
             }
             list.push(RationalContact {
                 normal,
-                normal_weight: ratio(1..=20, 1..=9),
-                tangential_weight: ratio(1..=20, 1..=9),
+                normal_weight: random_ratio(&mut rng, 1..=20, 9),
+                tangential_weight: random_ratio(&mut rng, 1..=20, 9),
             });
         }
-        let volume = ratio(1..=50, 1..=3);
+        let volume = random_ratio(&mut rng, 1..=50, 3);
         Self::new(dim, list, volume)
     }
 
@@ -309,6 +306,16 @@ impl RationalNetwork {
             volume: f(&self.volume),
         }
     }
+}
+
+/// $p/q$ with $p$ uniform in `numerator` and $q$ uniform in $1..=$`max_denominator`.
+fn random_ratio(
+    rng: &mut ChaCha8Rng,
+    numerator: std::ops::RangeInclusive<i64>,
+    max_denominator: i64,
+) -> BigRational {
+    let p = rng.random_range(numerator);
+    BigRational::new(p.into(), rng.random_range(1..=max_denominator).into())
 }
 
 /// The inverse stereographic projection of $\mathbf p \in \mathbb Q^{D-1}$ onto $S^{D-1}$,
