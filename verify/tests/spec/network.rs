@@ -4,8 +4,10 @@
 //! calibrated model's Voigt tensor equals the network's (eq. 16) entry by entry
 //! as rationals, in $D = 2$ and $D = 3$; with order 2 it differs by exactly
 //! $\mp\operatorname{dev}\mathbf M_4$, so it is exact if and only if the fourth-order deviators vanish
-//! (shown on two symmetric rational networks where they do). No tolerance
-//! anywhere: every comparison is an equality of rationals.
+//! (shown on two symmetric rational networks where they do). No tolerance in
+//! these: every comparison is an equality of rationals. The rule half is checked
+//! in `f64` on mohr-quadrature's certified rules (degree $K + 4$ passes to a derived
+//! rounding bound, degree $K + 3$ fails).
 //!
 //! Counts: [`NETWORKS`] random networks per dimension and order for the Voigt
 //! identity (with 1 to 24 contacts), [`MOMENT_NETWORKS`] per dimension, order and
@@ -462,4 +464,148 @@ fn rational_directions_are_exact_unit_vectors_and_bad_networks_are_refused() {
         voigt_comparison(&net, 10),
         Err(ExactError::OutOfRange { .. })
     ));
+}
+
+/// $f(\mathbf n)$ in `f64` from [`Expansion::coefficients_f64`], and $\sum|\text{terms}|$.
+fn f_at(coefficients: &[(usize, Vec<f64>)], n: &[f64]) -> (f64, f64) {
+    let d = n.len();
+    let (mut value, mut abs) = (0.0, 0.0);
+    for (k, c) in coefficients {
+        for (flat, x) in c.iter().enumerate() {
+            let mut rest = flat;
+            let mut p = *x;
+            for _ in 0..*k {
+                p *= n[rest % d];
+                rest /= d;
+            }
+            value += p;
+            abs += p.abs();
+        }
+    }
+    (value, abs)
+}
+
+/// The calibrated model's Voigt tensor on a rule, in `f64`:
+/// $\sum_r w_r[f_N(\mathbf n_r)\,\mathbf n_r^{\otimes4} + f_T(\mathbf n_r)(\operatorname{sym}(\mathbf n_r\delta\mathbf n_r) - \mathbf n_r^{\otimes4})]$
+/// (eq. 47 with $C_{N,T} = f_{N,T}/D$), and $\sum_r w_r(\sum|f_N\text{ terms}| + 2\sum|f_T\text{ terms}|)$.
+fn rule_voigt(
+    rule: &[(Vec<f64>, f64)],
+    f_n: &[(usize, Vec<f64>)],
+    f_t: &[(usize, Vec<f64>)],
+) -> (Vec<f64>, f64) {
+    let d = rule[0].0.len();
+    let kd = |a: usize, b: usize| if a == b { 1.0 } else { 0.0 };
+    let mut out = vec![0.0; d * d * d * d];
+    let mut scale = 0.0;
+    for (n, w) in rule {
+        let (vn, an) = f_at(f_n, n);
+        let (vt, at) = f_at(f_t, n);
+        scale += w * (an + 2.0 * at);
+        for (flat, slot) in out.iter_mut().enumerate() {
+            let (i, j, k, l) = (
+                flat / (d * d * d),
+                flat / (d * d) % d,
+                flat / d % d,
+                flat % d,
+            );
+            let n4 = n[i] * n[j] * n[k] * n[l];
+            let sym = 0.25
+                * (kd(i, k) * n[j] * n[l]
+                    + kd(i, l) * n[j] * n[k]
+                    + kd(j, k) * n[i] * n[l]
+                    + kd(j, l) * n[i] * n[k]);
+            *slot += w * (vn * n4 + vt * (sym - n4));
+        }
+    }
+    (out, scale)
+}
+
+/// The rule half in `f64`: on the certified rule of degree $K + 4$ the calibrated model's Voigt
+/// tensor is the exact one (the network's for $K \ge 4$, the continuum model's for $K = 2$) to
+/// rounding; on a rule of degree $K + 2$ it is not.
+///
+/// **Tolerance** (derived). $f(\mathbf n_r)$ sums $T = \sum_k D^k$ products of $\le K + 1$ factors
+/// and the rule sums $N$ terms of a few more roundings: by Higham's Thm. 4.1 the rounding is at
+/// most $(T + K + N + 16)\,\varepsilon\,S$, $S = \sum_r w_r(\sum|f_N\text{ terms}| + 2\sum|f_T\text{ terms}|)$
+/// ($|\operatorname{sym}(\mathbf n\delta\mathbf n) - \mathbf n^{\otimes4}| \le 2$). The certificate bounds the rule's
+/// error on each harmonic degree by $e_l \le 10^{-14}$ (mean-square-one harmonics; on the
+/// circle $\max(10^{-14}, 4l\epsilon) = 10^{-14}$ for $l \le 10$), so on the integrand
+/// $g = \sum_l g_l$ it errs by $\le 10^{-14}\sum_l\lVert g_l\rVert_2 \le 10^{-14}\sqrt{K/2 + 3}\,\max|g|$, with
+/// $\max|g| \le S_{\max}$, the same sum at the worst point.
+#[test]
+fn on_a_rule_of_degree_order_plus_four_the_calibrated_model_has_the_network_voigt_tensor() {
+    use mohr_quadrature::{circle, circle_by_degree, sphere_by_degree};
+    let mut failed = 0;
+    for dim in [2_usize, 3] {
+        for order in [2_usize, 4, 6] {
+            let net = network(dim, 300 + order as u64);
+            let f_n = Expansion::of(&net, Weighting::Normal, order).unwrap();
+            let f_t = Expansion::of(&net, Weighting::Tangential, order).unwrap();
+            let exact = voigt_comparison(&net, order).unwrap();
+            let target = if order >= 4 {
+                exact.network_voigt().to_f64()
+            } else {
+                exact.model_voigt().to_f64()
+            };
+            let degree = required_rule_degree(order) as u32;
+            let points = |exact_degree: u32| -> (Vec<(Vec<f64>, f64)>, u32) {
+                if dim == 2 {
+                    let r = if exact_degree == degree {
+                        circle_by_degree(exact_degree).unwrap()
+                    } else {
+                        circle(&format!("circle:{}", exact_degree + 1)).unwrap()
+                    };
+                    let d = r.meta().degree.unwrap();
+                    (r.iter().map(|(n, w)| (n.to_vec(), w)).collect(), d)
+                } else {
+                    let r = sphere_by_degree(exact_degree).unwrap();
+                    let d = r.meta().degree.unwrap();
+                    (r.iter().map(|(n, w)| (n.to_vec(), w)).collect(), d)
+                }
+            };
+            let (fc_n, fc_t) = (f_n.coefficients_f64(), f_t.coefficients_f64());
+            let terms: usize = fc_n.iter().map(|(_, c)| c.len()).sum();
+            let deviation = |rule: &[(Vec<f64>, f64)]| {
+                let (model, scale) = rule_voigt(rule, &fc_n, &fc_t);
+                let worst = rule
+                    .iter()
+                    .map(|(n, _)| f_at(&fc_n, n).1 + 2.0 * f_at(&fc_t, n).1)
+                    .fold(0.0_f64, f64::max);
+                let dev = model
+                    .iter()
+                    .zip(&target)
+                    .map(|(a, b)| (a - b).abs())
+                    .fold(0.0_f64, f64::max);
+                let tol = (terms + order + rule.len() + 16) as f64 * f64::EPSILON * scale
+                    + 1e-14 * ((order / 2 + 3) as f64).sqrt() * worst;
+                (dev, tol)
+            };
+            let (good, good_degree) = points(degree);
+            assert!(good_degree >= degree);
+            let (dev, tol) = deviation(&good);
+            println!(
+                "D={dim} K={order}: degree {good_degree} ({} points): {dev:.2e} ≤ {tol:.2e}",
+                good.len()
+            );
+            assert!(dev <= tol, "D={dim} K={order}: {dev:e} > {tol:e}");
+            // Degree K + 3: on the circle `circle:(K+4)` (an even count: equally spaced odd
+            // counts alias only at multiples of N and so are exact on even integrands of twice
+            // their degree), on the sphere the smallest rule of degree ≥ K + 3 (odd degrees).
+            let (low, low_degree) = points(degree - 1);
+            assert!(low_degree < degree, "D={dim} K={order}: no lower rule");
+            {
+                failed += 1;
+                let (dev_low, tol_low) = deviation(&low);
+                println!(
+                    "D={dim} K={order}: degree {low_degree} ({} points): {dev_low:.2e} (must fail)",
+                    low.len()
+                );
+                assert!(
+                    dev_low > 100.0 * tol_low,
+                    "D={dim} K={order}: degree {low_degree} passes"
+                );
+            }
+        }
+    }
+    assert_eq!(failed, 6, "every negative control ran");
 }
