@@ -42,13 +42,17 @@
 //! integrand of degree $K + 4$ (degree $K$ times degree 4; $\mathbf T^T\cdot\mathbf T$ also has degree 4 on the
 //! sphere). A rule of certified degree $\ge K + 4$ (mohr-quadrature's
 //! `Certificate`) integrates it exactly, so the model's Voigt tensor on the rule
-//! equals the network's to rounding: degree **6** for order 2 (then the continuum
-//! itself differs by $\operatorname{dev}\mathbf M_4$), **8** for order 4, **10** for order 6
-//! ([`required_rule_degree`]). The degree is needed, not only sufficient: the
-//! integrand's top homogeneous part $(\mathbf D_{(K)}\cdot\mathbf n^{\otimes K})\,n_in_jn_kn_l$ has a non-zero
-//! harmonic of degree $K + 4$ for a generic network (shown exactly by
+//! equals the continuum model's to rounding, hence the network's for $K \ge 4$: degree
+//! **6** for order 2 (where the continuum itself differs by $\operatorname{dev}\mathbf M_4$), **8** for
+//! order 4, **10** for order 6 ([`required_rule_degree`]). The degree is needed, not only
+//! sufficient: the integrand's top homogeneous part $(\mathbf D_{(K)}\cdot\mathbf n^{\otimes K})\,n_in_jn_kn_l$
+//! has a non-zero harmonic of degree $K + 4$ for a generic network (shown exactly by
 //! [`top_harmonic_is_present`]; it vanishes when $\mathbf D_{(K)} = 0$, e.g. for a network
-//! isotropic to order $K$).
+//! isotropic to order $K$), so a rule certified only to $K + 3$ has no guarantee. A
+//! particular lower rule may still be exact on these even integrands: `circle:N` with $N$ odd
+//! aliases only at multiples of $N$, so it integrates even trigonometric polynomials of degree
+//! $< 2N$ (e.g. `circle:5`, certified degree 4, reproduces order 2), while `circle:N` with $N$
+//! even fails at degree $N$.
 //!
 //! ```
 //! use mohr_verify::network::{RationalNetwork, voigt_comparison};

@@ -605,6 +605,14 @@ fn on_a_rule_of_degree_order_plus_four_the_calibrated_model_has_the_network_voig
                     "D={dim} K={order}: degree {low_degree} passes"
                 );
             }
+            if dim == 2 {
+                // An odd count aliases only at multiples of N: circle:(K+3), certified degree
+                // K + 2, is exact on these even integrands of degree K + 4 < 2(K + 3).
+                let odd = circle(&format!("circle:{}", order + 3)).unwrap();
+                let odd: Vec<(Vec<f64>, f64)> = odd.iter().map(|(n, w)| (n.to_vec(), w)).collect();
+                let (dev_odd, tol_odd) = deviation(&odd);
+                assert!(dev_odd <= tol_odd, "D=2 K={order} circle:{}", order + 3);
+            }
         }
     }
     assert_eq!(failed, 6, "every negative control ran");
