@@ -23,7 +23,6 @@ pub(crate) struct Poly {
 
 impl Poly {
     /// The constant `c`.
-    #[cfg(test)]
     pub(crate) fn constant(dim: usize, c: BigRational) -> Self {
         let mut terms = BTreeMap::new();
         if !c.is_zero() {
@@ -66,6 +65,18 @@ impl Poly {
         self.terms
             .iter()
             .fold(BigRational::zero(), |acc, (e, c)| acc + c * moment(e))
+    }
+
+    /// The exact mean $\langle p\,q\rangle$ over $S^{D-1}$ without expanding the product,
+    /// $\sum_a p_a\big(\sum_b q_b\,\langle n^{a+b}\rangle\big)$: with $q$'s coefficients small and $p$'s
+    /// large, only one large multiplication per term of $p$.
+    pub(crate) fn mean_product(&self, q: &Self) -> BigRational {
+        self.terms.iter().fold(BigRational::zero(), |acc, (a, pa)| {
+            let inner = q.terms.iter().fold(BigRational::zero(), |s, (b, qb)| {
+                s + qb * moment(&monomial_product(a, b))
+            });
+            acc + pa * inner
+        })
     }
 
     fn accumulate(&mut self, exps: Vec<u32>, c: BigRational) {
@@ -148,5 +159,7 @@ mod tests {
         // <(x + 2)^2> = <x^2> + 4 = 13/3
         let p = &n[0] + &Poly::constant(d, r(2, 1));
         assert_eq!((&p * &p).sphere_mean(), r(13, 3));
+        let q = &(&n[1] * &n[1]) - &p;
+        assert_eq!(p.mean_product(&q), (&p * &q).sphere_mean());
     }
 }
