@@ -3,4 +3,5 @@
 mod battery;
 mod evidence;
 mod network;
+mod network_float;
 mod rules_fabric;
