@@ -171,16 +171,16 @@ where
         to: &mut State<D>,
         tangent: Option<&mut MandelMatrix<M>>,
     ) -> MandelVector<M> {
-        match self.per_direction.as_deref() {
-            None => self.update_with::<TANGENT, Law>(&self.law, from, eps, to, tangent),
-            Some(laws) => self.update_with::<TANGENT, [Law]>(laws, from, eps, to, tangent),
+        if self.per_direction.is_none() {
+            self.update_with::<TANGENT, Law>(from, eps, to, tangent)
+        } else {
+            self.update_with::<TANGENT, [Law]>(from, eps, to, tangent)
         }
     }
 
     #[inline(always)]
-    fn update_with<const TANGENT: bool, S: Laws + ?Sized>(
+    fn update_with<const TANGENT: bool, S: LawsOf<D, M> + ?Sized>(
         &self,
-        laws: &S,
         from: &State<D>,
         eps: &MandelVector<M>,
         to: &mut State<D>,
@@ -204,17 +204,17 @@ where
         let mut tail = [[0.0; 1]; M];
         let full = n / LANES * LANES;
         for c in (0..full).step_by(LANES) {
-            self.lanes::<LANES, TANGENT, S>(laws, c, &e, from, to, &mut acc, &mut corr);
+            self.lanes::<LANES, TANGENT, S>(c, &e, from, to, &mut acc, &mut corr);
         }
         // The remainder: one half-width group if it fits (a rule of 23
         // directions = 5·4 + 2 + 1 would otherwise leave 3 one at a time).
         let mut rest = full;
         if n - rest >= LANES / 2 {
-            self.lanes::<{ LANES / 2 }, TANGENT, S>(laws, rest, &e, from, to, &mut half, &mut corr);
+            self.lanes::<{ LANES / 2 }, TANGENT, S>(rest, &e, from, to, &mut half, &mut corr);
             rest += LANES / 2;
         }
         for c in rest..n {
-            self.lanes::<1, TANGENT, S>(laws, c, &e, from, to, &mut tail, &mut corr);
+            self.lanes::<1, TANGENT, S>(c, &e, from, to, &mut tail, &mut corr);
         }
         if let (Some(c), Some(corr)) = (tangent, corr.as_ref()) {
             corr.finish(c);
@@ -235,10 +235,8 @@ where
     /// the return map per direction; with `TANGENT`, the inelastic directions'
     /// corrections.
     #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
-    fn lanes<const L: usize, const TANGENT: bool, S: Laws + ?Sized>(
+    fn lanes<const L: usize, const TANGENT: bool, S: LawsOf<D, M> + ?Sized>(
         &self,
-        laws: &S,
         c: usize,
         e: &[[f64; D]; D],
         from: &State<D>,
@@ -246,6 +244,9 @@ where
         acc: &mut [[f64; L]; M],
         corr: &mut Option<Corrections<D, M>>,
     ) {
+        // Read from the model here (not passed in), so that the one-law
+        // update keeps the registers it had before per-direction laws existed.
+        let laws = S::of(self);
         let g = &self.lanes;
         let nv: [[f64; L]; D] = std::array::from_fn(|i| lanes_of(bytemuck::cast_slice(&g.n[i]), c));
         let an: [[f64; L]; D] =
@@ -317,6 +318,26 @@ where
                 };
             }
         }
+    }
+}
+
+/// Where [`Model::update`] finds the laws of a model: its one law, or its
+/// slice of one law per direction.
+trait LawsOf<const D: usize, const M: usize>: Laws {
+    fn of(model: &Model<D, M>) -> &Self;
+}
+
+impl<const D: usize, const M: usize> LawsOf<D, M> for Law {
+    #[inline(always)]
+    fn of(model: &Model<D, M>) -> &Self {
+        &model.law
+    }
+}
+
+impl<const D: usize, const M: usize> LawsOf<D, M> for [Law] {
+    #[inline(always)]
+    fn of(model: &Model<D, M>) -> &Self {
+        model.per_direction.as_deref().unwrap_or_default()
     }
 }
 
