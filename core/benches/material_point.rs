@@ -10,9 +10,13 @@
 //! the baseline instruction set ([`Model::portable`]) where the others are
 //! dispatched to AVX2 when the CPU has it; the results are the same bits.
 //! `stress-checked` times [`Model::try_stress`], the update that refuses
-//! non-finite strains and results, against `stress`.
+//! non-finite strains and results, against `stress`. The group
+//! `update-directional` times the same steps on models whose directions have
+//! their own moduli ([`Model::microplane_directional`], moduli varying by a
+//! factor of three), against `update`'s one-law models.
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use mohr_core::microplane::DirectionalModuli;
 use mohr_core::plasticity::{Model, Model3, State3};
 use mohr_core::{MandelMatrix, MandelVector, Material};
 use std::hint::black_box;
@@ -109,5 +113,40 @@ fn batch(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, update, batch);
+/// The model of `name` with direction-dependent moduli around the law's.
+fn directional_model(name: &str) -> Model3 {
+    let law = Material::new(30000.0, 0.2, 30.0).law().unwrap();
+    let rule = mohr_quadrature::sphere(name).unwrap();
+    let points = rule
+        .directions()
+        .unwrap()
+        .iter()
+        .map(|(n, w)| DirectionalModuli {
+            normal: *n,
+            weight: w,
+            c_n: law.k_n() * (0.5 + n[0] * n[0]),
+            c_t: law.k_t() * (1.2 - 0.7 * n[1] * n[1]),
+        });
+    Model::microplane_directional(points, law).unwrap()
+}
+
+fn directional(c: &mut Criterion) {
+    let mut g = c.benchmark_group("update-directional");
+    for name in ["bazant-oh:21", "icosahedral:61", "lebedev:131"] {
+        let m = directional_model(name);
+        let (from, eps) = state(&m);
+        g.throughput(Throughput::Elements(m.len() as u64));
+        let mut to = m.initial_state();
+        g.bench_with_input(BenchmarkId::new("stress", name), &eps, |b, e| {
+            b.iter(|| black_box(m.stress(&from, black_box(e), &mut to)))
+        });
+        let mut c6 = MandelMatrix::<6>::zeros();
+        g.bench_with_input(BenchmarkId::new("stress+tangent", name), &eps, |b, e| {
+            b.iter(|| black_box(m.stress_tangent(&from, black_box(e), &mut to, &mut c6)))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, update, batch, directional);
 criterion_main!(benches);

@@ -1,5 +1,8 @@
 //! The homogenized elasto-plastic model: a set of directions, each with its
-//! projections, kinematic scale and stress weight, all obeying one [`Law`];
+//! projections, kinematic scale and stress weight, all obeying one [`Law`]
+//! (or, for an anisotropic model, the law's friction, yield stress, hardening
+//! and flow rule with stiffnesses of their own:
+//! [`Model::microplane_directional`], [`Model::from_network`]);
 //! its stress (eqs. 57, 67), algorithmic tangent and continuum tangent
 //! (eqs. 58, 68).
 //!
@@ -453,7 +456,8 @@ where
         State::new(self.len())
     }
 
-    /// The elastic tensor $\sum_c a_c b_c[k_N\mathbf N\otimes\mathbf N + k_T\mathbf T^T\cdot\mathbf T]$ (eqs. 16, 47).
+    /// The elastic tensor $\sum_c a_c b_c[k_N^c\mathbf N_c\otimes\mathbf N_c + k_T^c\mathbf T_c^T\cdot\mathbf T_c]$ (eqs. 16, 47),
+    /// $k^c$ the stiffnesses of direction $c$ ([`Model::law_of`]).
     pub fn elastic_tangent(&self) -> &MandelMatrix<M> {
         &self.elastic
     }
