@@ -61,6 +61,7 @@ pub mod fig4;
 pub mod markdown;
 pub mod moments;
 pub mod numeric;
+pub mod plastic;
 mod poly;
 pub mod ratio;
 pub mod symbolic;

@@ -2,4 +2,5 @@
 
 mod battery;
 mod evidence;
+mod plastic;
 mod rules_fabric;
