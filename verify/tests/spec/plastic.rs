@@ -200,3 +200,60 @@ fn calibrated_discs_against_the_network() {
     let a = anisotropic::<2>(800, 5);
     measured::<2, 3>(&a, &paths::planar(stiffness::<2, 3>(&a), 20), &rules2());
 }
+
+/// The comparison on the LAMMPS fixtures of a directory (`*-contacts.csv`
+/// with its `*-cell.json`), not committed here: run with
+/// `MOHR_LAMMPS_FIXTURES=DIR cargo test -p mohr-verify --test spec plastic:: -- --ignored --nocapture`.
+/// Branch directions (as the discrete model's), 40 steps per leg.
+#[test]
+#[ignore = "needs MOHR_LAMMPS_FIXTURES, a directory of LAMMPS fixtures"]
+fn lammps_fixtures() {
+    use mohr_core::dem::{CellVectors, DemAssembly, Volume, read};
+    let dir = std::path::PathBuf::from(
+        std::env::var("MOHR_LAMMPS_FIXTURES").expect("MOHR_LAMMPS_FIXTURES names a directory"),
+    );
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .expect("a directory")
+        .filter_map(|e| e.ok()?.file_name().into_string().ok())
+        .filter_map(|n| n.strip_suffix("-contacts.csv").map(str::to_string))
+        .collect();
+    names.sort();
+    for name in names {
+        let cell = dir.join(format!("{name}-cell.json"));
+        let text = std::fs::read_to_string(&cell).expect("the cell sidecar");
+        let volume = Volume::Cell(
+            CellVectors::from_json(&text, &cell.display().to_string()).expect("a cell"),
+        );
+        let data =
+            read(&dir.join(format!("{name}-contacts.csv")), None, &volume).expect("a contact file");
+        println!("## {name}\n");
+        match data.assembly {
+            DemAssembly::Two(a) => {
+                let rules: Vec<Rule<2>> = [
+                    "circle:8",
+                    "circle:12",
+                    "circle:16",
+                    "circle:32",
+                    "circle:64",
+                ]
+                .iter()
+                .map(|n| circle(n).expect("rule").into_owned())
+                .collect();
+                measured::<2, 3>(&a, &paths::planar(stiffness::<2, 3>(&a), 40), &rules);
+            }
+            DemAssembly::Three(a) => {
+                let rules: Vec<Rule<3>> = [
+                    "lebedev:7",
+                    "lebedev:9",
+                    "lebedev:11",
+                    "lebedev:17",
+                    "lebedev:29",
+                ]
+                .iter()
+                .map(|n| sphere(n).expect("rule").into_owned())
+                .collect();
+                measured::<3, 6>(&a, &paths::spatial(stiffness::<3, 6>(&a), 40), &rules);
+            }
+        }
+    }
+}
