@@ -67,9 +67,11 @@
 
 mod cells;
 mod markdown;
+mod network;
 pub mod paths;
 
 pub use markdown::{FRICTION_DEGREES, plastic_convergence_markdown, render};
+pub use network::anisotropic_network;
 
 use crate::evidence::kuhn_tucker::{DGAMMA_BASIS, KuhnTuckerResiduals, PHI_BASIS};
 use crate::evidence::{Bound, Measurement};

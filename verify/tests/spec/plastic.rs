@@ -8,59 +8,13 @@
 //! (`cargo test -p mohr-verify --test spec plastic:: -- --nocapture`).
 
 use mohr_core::driver::LoadPath;
-use mohr_core::granular::{
-    Assembly, Contact, ContactStiffness, MonteCarlo, Radii, RandomIsotropic,
-};
+use mohr_core::granular::Assembly;
 use mohr_core::plasticity::Flow;
-use mohr_core::{Dim, MandelDim, Vector};
+use mohr_core::{Dim, MandelDim};
 use mohr_quadrature::{Rule, circle, sphere};
-use mohr_verify::plastic::{Calibration, PlasticConvergence, compare, paths, render};
-
-/// A uniform random number in [0, 1) from the contact's index (SplitMix64).
-fn unit(i: u64, salt: u64) -> f64 {
-    let mut z = i.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ salt;
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    (z ^ (z >> 31)) as f64 / 2f64.powi(64)
-}
-
-/// A seeded anisotropic network: uniform directions mapped by the fixed
-/// upper bidiagonal A (A_ii = 1 − 0.1 i, A_i,i+1 = 0.15; an angular central
-/// Gaussian law of directions, lengths varying), k_N ∈ [0.5, 1.5),
-/// k_T ∈ [0.2, 0.6) per contact.
-fn anisotropic<const D: usize>(contacts: usize, seed: u64) -> Assembly<D>
-where
-    Dim<D>: MonteCarlo<D>,
-{
-    let base = RandomIsotropic {
-        contacts,
-        radii: Radii::Uniform { min: 0.5, max: 1.0 },
-        stiffness: ContactStiffness { k_n: 1.0, k_t: 0.4 },
-        volume: contacts as f64,
-        seed,
-    }
-    .generate::<D>()
-    .expect("valid spec");
-    let list = base
-        .contacts()
-        .iter()
-        .enumerate()
-        .map(|(c, contact)| {
-            let l = contact.branch();
-            let mapped = Vector::<D>::from_fn(|i, _| {
-                (1.0 - 0.1 * i as f64) * l[i] + if i + 1 < D { 0.15 * l[i + 1] } else { 0.0 }
-            });
-            let (k_n, k_t) = (
-                0.5 + unit(c as u64, seed),
-                0.2 + 0.4 * unit(c as u64, !seed),
-            );
-            Contact::new(mapped)
-                .and_then(|x| x.with_stiffness(k_n, k_t))
-                .expect("valid contact")
-        })
-        .collect();
-    Assembly::new(list, base.volume()).expect("valid assembly")
-}
+use mohr_verify::plastic::{
+    Calibration, PlasticConvergence, anisotropic_network, compare, paths, render,
+};
 
 /// The mean diagonal of the network's Voigt tensor, the paths' stress scale.
 fn stiffness<const D: usize, const M: usize>(a: &Assembly<D>) -> f64
@@ -134,19 +88,21 @@ fn check(table: &PlasticConvergence) {
     }
 }
 
-fn rules3() -> Vec<Rule<3>> {
-    ["lebedev:7", "lebedev:9", "lebedev:11", "lebedev:17"]
-        .iter()
-        .map(|n| sphere(n).expect("rule").into_owned())
-        .collect()
+/// The rules called `names`, looked up by `get`.
+fn rules<const D: usize>(names: &[&str], get: fn(&str) -> Rule<D>) -> Vec<Rule<D>> {
+    names.iter().map(|n| get(n)).collect()
 }
 
-fn rules2() -> Vec<Rule<2>> {
-    ["circle:8", "circle:12", "circle:16", "circle:32"]
-        .iter()
-        .map(|n| circle(n).expect("rule").into_owned())
-        .collect()
+fn sphere_rule(name: &str) -> Rule<3> {
+    sphere(name).expect("rule").into_owned()
 }
+
+fn circle_rule(name: &str) -> Rule<2> {
+    circle(name).expect("rule").into_owned()
+}
+
+const SPHERE_RULES: [&str; 4] = ["lebedev:7", "lebedev:9", "lebedev:11", "lebedev:17"];
+const CIRCLE_RULES: [&str; 4] = ["circle:8", "circle:12", "circle:16", "circle:32"];
 
 /// Runs the comparison, prints it and asserts [`check`]; the last path starts
 /// with an isotropic stress step, elastic in every model on these networks,
@@ -191,14 +147,22 @@ where
 
 #[test]
 fn calibrated_spheres_against_the_network() {
-    let a = anisotropic::<3>(1000, 11);
-    measured::<3, 6>(&a, &paths::spatial(stiffness::<3, 6>(&a), 20), &rules3());
+    let a = anisotropic_network::<3>(1000, 11).expect("a network");
+    measured::<3, 6>(
+        &a,
+        &paths::spatial(stiffness::<3, 6>(&a), 20),
+        &rules(&SPHERE_RULES, sphere_rule),
+    );
 }
 
 #[test]
 fn calibrated_discs_against_the_network() {
-    let a = anisotropic::<2>(800, 5);
-    measured::<2, 3>(&a, &paths::planar(stiffness::<2, 3>(&a), 20), &rules2());
+    let a = anisotropic_network::<2>(800, 5).expect("a network");
+    measured::<2, 3>(
+        &a,
+        &paths::planar(stiffness::<2, 3>(&a), 20),
+        &rules(&CIRCLE_RULES, circle_rule),
+    );
 }
 
 /// The comparison on the LAMMPS fixtures of a directory (`*-contacts.csv`
@@ -229,30 +193,12 @@ fn lammps_fixtures() {
         println!("## {name}\n");
         match data.assembly {
             DemAssembly::Two(a) => {
-                let rules: Vec<Rule<2>> = [
-                    "circle:8",
-                    "circle:12",
-                    "circle:16",
-                    "circle:32",
-                    "circle:64",
-                ]
-                .iter()
-                .map(|n| circle(n).expect("rule").into_owned())
-                .collect();
-                measured::<2, 3>(&a, &paths::planar(stiffness::<2, 3>(&a), 40), &rules);
+                let r = rules(&[&CIRCLE_RULES[..], &["circle:64"]].concat(), circle_rule);
+                measured::<2, 3>(&a, &paths::planar(stiffness::<2, 3>(&a), 40), &r);
             }
             DemAssembly::Three(a) => {
-                let rules: Vec<Rule<3>> = [
-                    "lebedev:7",
-                    "lebedev:9",
-                    "lebedev:11",
-                    "lebedev:17",
-                    "lebedev:29",
-                ]
-                .iter()
-                .map(|n| sphere(n).expect("rule").into_owned())
-                .collect();
-                measured::<3, 6>(&a, &paths::spatial(stiffness::<3, 6>(&a), 40), &rules);
+                let r = rules(&[&SPHERE_RULES[..], &["lebedev:29"]].concat(), sphere_rule);
+                measured::<3, 6>(&a, &paths::spatial(stiffness::<3, 6>(&a), 40), &r);
             }
         }
     }
