@@ -21,6 +21,7 @@
 //! | Fig. 4: $C_N/E$, $C_T/E$ over $\nu$ | [`fig4::fig4_rows`], [`fig4::fig4_csv`] |
 //! | V–D–T split (Bažant–Gambarova; Carol–Jirásek–Bažant 2001) | [`vdt::vdt_relations`], [`vdt::vdt_from_lame`] |
 //! | eqs. 53–68, Table 2: tangents, Kuhn–Tucker, Newton order as measurements with their tolerances | [`evidence`] |
+//! | eqs. 47–67 with $C_N(\mathbf n)$, $C_T(\mathbf n)$ calibrated from a network (issue 11): the plastic response against the discrete network, measured | [`plastic::compare`], [`plastic::plastic_convergence_markdown`] |
 //! | eqs. 48–68: one property battery for every elasto-plastic model (random laws, paths, rules, rotations) | [`battery`] |
 //!
 //! The coefficients are derived, never typed in: each entry of a tensor product

@@ -59,6 +59,16 @@
 //!   ([`Model::kuhn_tucker`]), $\Phi$ in units of the traction scale
 //!   $\max_c(a_ck_N^c)\,\lVert\boldsymbol\varepsilon\rVert$.
 //!
+//! **Where the identity shows.** With $Y = 0$ no direction has an elastic range in
+//! tension: on the compression and shear paths some directions open or slide in the
+//! very first step, and the first step is not elastic (the table says so). The
+//! triaxial (biaxial in $D = 2$) path starts with an isotropic stress step, under which
+//! a moderately anisotropic network stays closed and stuck: there the exact
+//! calibrations (order $K \ge 4$ on a rule of certified degree $\ge K + 4$) give the
+//! network's first step to rounding, [`first_step_tolerance`]; the others show their
+//! elastic error (order 2: the missing $\operatorname{dev}\mathbf F^{(4)}$; order 6 on a rule of
+//! degree below 10; the binning: contacts moved to their cell's direction).
+//!
 //! A calibration that cannot be built (a negative truncated expansion, refused by
 //! [`calibration::from_expansion`]; a rule with a non-positive weight) or a path the
 //! calibrated model cannot be driven along gives a row with the reason instead of
