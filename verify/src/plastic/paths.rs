@@ -5,6 +5,25 @@
 use mohr_core::driver::{LoadPath, Segment, standard};
 use std::collections::BTreeMap;
 
+/// Rules on $S^2$ of increasing certified degree (7, 9, 11, 17, 29), all with
+/// positive weights: degree 9 and up make order 4 exact, 11 and up order 6.
+pub const SPHERE_RULES: [&str; 5] = [
+    "lebedev:7",
+    "lebedev:9",
+    "lebedev:11",
+    "lebedev:17",
+    "lebedev:29",
+];
+/// Rules on $S^1$ of increasing degree (7, 11, 15, 31, 63): 11 and up make
+/// orders 4 and 6 exact.
+pub const CIRCLE_RULES: [&str; 5] = [
+    "circle:8",
+    "circle:12",
+    "circle:16",
+    "circle:32",
+    "circle:64",
+];
+
 /// The axial strain of the compression paths (compression negative).
 pub const AXIAL: f64 = -1e-3;
 /// The engineering shear strain $\gamma$ of confined simple shear.

@@ -101,8 +101,10 @@ fn circle_rule(name: &str) -> Rule<2> {
     circle(name).expect("rule").into_owned()
 }
 
-const SPHERE_RULES: [&str; 4] = ["lebedev:7", "lebedev:9", "lebedev:11", "lebedev:17"];
-const CIRCLE_RULES: [&str; 4] = ["circle:8", "circle:12", "circle:16", "circle:32"];
+/// The generated networks' rules: the first four of each list (the last,
+/// largest, only on the fixtures).
+const SPHERE_RULES: &[&str] = paths::SPHERE_RULES.split_at(4).0;
+const CIRCLE_RULES: &[&str] = paths::CIRCLE_RULES.split_at(4).0;
 
 /// Runs the comparison, prints it and asserts [`check`]; the last path starts
 /// with an isotropic stress step, elastic in every model on these networks,
@@ -151,7 +153,7 @@ fn calibrated_spheres_against_the_network() {
     measured::<3, 6>(
         &a,
         &paths::spatial(stiffness::<3, 6>(&a), 20),
-        &rules(&SPHERE_RULES, sphere_rule),
+        &rules(SPHERE_RULES, sphere_rule),
     );
 }
 
@@ -161,7 +163,7 @@ fn calibrated_discs_against_the_network() {
     measured::<2, 3>(
         &a,
         &paths::planar(stiffness::<2, 3>(&a), 20),
-        &rules(&CIRCLE_RULES, circle_rule),
+        &rules(CIRCLE_RULES, circle_rule),
     );
 }
 
@@ -193,12 +195,90 @@ fn lammps_fixtures() {
         println!("## {name}\n");
         match data.assembly {
             DemAssembly::Two(a) => {
-                let r = rules(&[&CIRCLE_RULES[..], &["circle:64"]].concat(), circle_rule);
+                let r = rules(&paths::CIRCLE_RULES, circle_rule);
                 measured::<2, 3>(&a, &paths::planar(stiffness::<2, 3>(&a), 40), &r);
             }
             DemAssembly::Three(a) => {
-                let r = rules(&[&SPHERE_RULES[..], &["lebedev:29"]].concat(), sphere_rule);
+                let r = rules(&paths::SPHERE_RULES, sphere_rule);
                 measured::<3, 6>(&a, &paths::spatial(stiffness::<3, 6>(&a), 40), &r);
+            }
+        }
+    }
+}
+
+/// The law is scale-free (Y = 0, H = 0: Φ = ‖s_T‖ + tanφ s_N is positively
+/// homogeneous of degree one), so a force law and a stress law are one law:
+/// every stiffness of the network times 4 (a power of two, so the scaling
+/// itself is exact) gives the same strains and branches and 4 times the
+/// stresses, along every path, for the discrete model and for a calibrated one.
+#[test]
+fn the_law_is_scale_free() {
+    use mohr_core::driver::{Options, drive};
+    use mohr_core::granular::Contact;
+    use mohr_core::network::{Network, Order, calibration};
+    use mohr_core::plasticity::{Law, Model};
+    let a = anisotropic_network::<3>(300, 2).expect("a network");
+    let scaled = Assembly::new(
+        a.contacts()
+            .iter()
+            .map(|c| {
+                let (k_n, k_t) = c.stiffness().expect("stiffnesses");
+                Contact::new(*c.branch()).and_then(|x| x.with_stiffness(4.0 * k_n, 4.0 * k_t))
+            })
+            .collect::<Result<Vec<_>, _>>()
+            .expect("contacts"),
+        a.volume(),
+    )
+    .expect("an assembly");
+    let law = Law::coulomb(1.0, 1.0, 30.0, Flow::NonAssociated).expect("a law");
+    let rule = sphere_rule("lebedev:11");
+    let microplane = |a: &Assembly<3>| {
+        let fabric = Network::new(a).expect("a network").fabric();
+        let moduli = calibration::from_expansion(&fabric, Order::Four, &rule).expect("moduli");
+        Model::<3, 6>::microplane_directional(moduli, law).expect("a model")
+    };
+    let models = [
+        (
+            Model::<3, 6>::from_network(&a, law).expect("a model"),
+            Model::<3, 6>::from_network(&scaled, law).expect("a model"),
+        ),
+        (microplane(&a), microplane(&scaled)),
+    ];
+    for path in paths::spatial(stiffness::<3, 6>(&a), 10) {
+        // The triaxial path's pressure is scaled with the stiffnesses.
+        let mut path4 = path.clone();
+        for s in &mut path4.segments {
+            s.stress.values_mut().for_each(|x| *x *= 4.0);
+        }
+        for (one, four) in &models {
+            let (mut b1, mut b4) = (Vec::new(), Vec::new());
+            let h1 = drive(
+                one,
+                &path,
+                &Options::default(),
+                Some(&mut |_, s| b1.push(s.branch.clone())),
+            )
+            .expect("runs");
+            let h4 = drive(
+                four,
+                &path4,
+                &Options::default(),
+                Some(&mut |_, s| b4.push(s.branch.clone())),
+            )
+            .expect("runs");
+            assert_eq!(b1, b4, "{}: branches", path.name);
+            for (r1, r4) in h1.records.iter().zip(&h4.records) {
+                let scale = r1.stress.norm().max(f64::MIN_POSITIVE);
+                assert!(
+                    (r4.stress - r1.stress * 4.0).norm() <= 1e-12 * 4.0 * scale,
+                    "{}: stress",
+                    path.name
+                );
+                assert!(
+                    (r4.strain - r1.strain).norm() <= 1e-12 * r1.strain.norm(),
+                    "{}: strain",
+                    path.name
+                );
             }
         }
     }
