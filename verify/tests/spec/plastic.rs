@@ -251,21 +251,14 @@ fn the_law_is_scale_free() {
             s.stress.values_mut().for_each(|x| *x *= 4.0);
         }
         for (one, four) in &models {
-            let (mut b1, mut b4) = (Vec::new(), Vec::new());
-            let h1 = drive(
-                one,
-                &path,
-                &Options::default(),
-                Some(&mut |_, s| b1.push(s.branch.clone())),
-            )
-            .expect("runs");
-            let h4 = drive(
-                four,
-                &path4,
-                &Options::default(),
-                Some(&mut |_, s| b4.push(s.branch.clone())),
-            )
-            .expect("runs");
+            let run = |m: &Model<3, 6>, p: &LoadPath| {
+                let mut branches = Vec::new();
+                let mut keep =
+                    |_: &_, s: &mohr_core::plasticity::State<3>| branches.push(s.branch.clone());
+                let h = drive(m, p, &Options::default(), Some(&mut keep)).expect("runs");
+                (h, branches)
+            };
+            let ((h1, b1), (h4, b4)) = (run(one, &path), run(four, &path4));
             assert_eq!(b1, b4, "{}: branches", path.name);
             for (r1, r4) in h1.records.iter().zip(&h4.records) {
                 let scale = r1.stress.norm().max(f64::MIN_POSITIVE);
