@@ -276,3 +276,24 @@ fn the_law_is_scale_free() {
         }
     }
 }
+
+/// A path without steps is an error, not a panic.
+#[test]
+fn a_path_without_steps_is_refused() {
+    let a = anisotropic_network::<2>(50, 1).expect("a network");
+    let empty = LoadPath {
+        name: "empty".to_string(),
+        dim: Some(2),
+        segments: Vec::new(),
+    };
+    let result = compare::<2, 3>(
+        &a,
+        30.0,
+        Flow::NonAssociated,
+        &[empty],
+        &rules(CIRCLE_RULES, circle_rule),
+        &Calibration::ALL,
+    );
+    println!("{result:?}");
+    assert!(result.is_err());
+}
