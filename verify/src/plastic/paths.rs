@@ -57,11 +57,11 @@ fn segment(steps: usize, strain: &[(&str, f64)], stress: &[(&str, f64)]) -> Segm
 }
 
 /// The analogues in $D = 2$ (`dim = 2`) with `steps` steps per leg:
-/// oedometric compression ($\varepsilon_{11}$ to [`AXIAL`], $\varepsilon_{22} = \varepsilon_{12} = 0$;
-/// a cohesionless disc packing carries no uniaxial compression at $\sigma_{22} = 0$, having no
-/// out-of-plane confinement), confined simple shear ($\varepsilon_{12} = \gamma/2$, normal
-/// strains zero) and biaxial compression (isotropic to $\sigma_{11} = \sigma_{22} = -p$, then
-/// $\varepsilon_{11}$ to [`AXIAL`] at $\sigma_{22} = -p$, $p$ = [`CONFINING`]` · stiffness`).
+/// uniaxial compression ($\varepsilon_{11}$ to [`AXIAL`], $\sigma_{22} = \sigma_{12} = 0$; a disc
+/// packing is plane strain by construction), confined simple shear
+/// ($\varepsilon_{12} = \gamma/2$, normal strains zero) and biaxial compression (isotropic to
+/// $\sigma_{11} = \sigma_{22} = -p$, then $\varepsilon_{11}$ to [`AXIAL`] at $\sigma_{22} = -p$,
+/// $p$ = [`CONFINING`]` · stiffness`).
 pub fn planar(stiffness: f64, steps: usize) -> Vec<LoadPath> {
     let p = -CONFINING * stiffness;
     let path = |name: &str, segments| LoadPath {
@@ -71,11 +71,11 @@ pub fn planar(stiffness: f64, steps: usize) -> Vec<LoadPath> {
     };
     vec![
         path(
-            "oedometric compression",
+            "uniaxial compression",
             vec![segment(
                 steps,
-                &[("11", AXIAL), ("22", 0.0), ("12", 0.0)],
-                &[],
+                &[("11", AXIAL)],
+                &[("22", 0.0), ("12", 0.0)],
             )],
         ),
         path(
