@@ -22,6 +22,7 @@
 //! | V–D–T split (Bažant–Gambarova; Carol–Jirásek–Bažant 2001) | [`vdt::vdt_relations`], [`vdt::vdt_from_lame`] |
 //! | eqs. 53–68, Table 2: tangents, Kuhn–Tucker, Newton order as measurements with their tolerances | [`evidence`] |
 //! | eq. 16 = eq. 47 calibrated (issue 11): the order-$K$ deviatoric expansion of a rational network reproduces its Voigt tensor exactly for $K \ge 4$ | [`network::voigt_comparison`], [`network::Expansion`], [`network::deviator`], [`network::RationalNetwork`] |
+//! | eqs. 47–67 with $C_N(\mathbf n)$, $C_T(\mathbf n)$ calibrated from a network (issue 11): the plastic response against the discrete network, measured | [`plastic::compare`], [`plastic::plastic_convergence_markdown`] |
 //! | eqs. 48–68: one property battery for every elasto-plastic model (random laws, paths, rules, rotations) | [`battery`] |
 //!
 //! The coefficients are derived, never typed in: each entry of a tensor product
@@ -63,6 +64,7 @@ pub mod markdown;
 pub mod moments;
 pub mod network;
 pub mod numeric;
+pub mod plastic;
 mod poly;
 pub mod ratio;
 pub mod symbolic;

@@ -4,4 +4,5 @@ mod battery;
 mod evidence;
 mod network;
 mod network_float;
+mod plastic;
 mod rules_fabric;
