@@ -4,6 +4,7 @@
 mod cli;
 mod cli_drive;
 mod cli_elastic;
+mod cli_lammps;
 mod cli_rules;
 mod common;
 mod example43;

@@ -7,6 +7,7 @@ mod driver;
 mod equivalence;
 mod granular;
 mod identities;
+mod lammps;
 mod microplane_elastic;
 mod plasticity;
 mod plasticity_reference;
