@@ -32,7 +32,12 @@ fn library_stress(csv: &Path, cell: &Path) -> Vec<Vec<f64>> {
 
 #[test]
 fn homogenize_reads_every_lammps_fixture() {
-    for (name, dim) in [("spheres-iso", 3), ("spheres-tri", 3)] {
+    for (name, dim) in [
+        ("spheres-iso", 3),
+        ("spheres-tri", 3),
+        ("discs-iso", 2),
+        ("discs-tri", 2),
+    ] {
         let csv = fixture(&format!("{name}-contacts.csv"));
         let cell = fixture(&format!("{name}-cell.json"));
         let lammps: serde_json::Value = serde_json::from_str(

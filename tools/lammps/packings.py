@@ -439,7 +439,7 @@ def packing(dim, seed, out, workdir):
         raise RuntimeError("the isotropic packing does not stay jammed")
     p0 = mean_pressure(run)
     write_fixture(run, f"{stem}-iso", out, {
-        "state": "isotropic compression to P >= %g, relaxed at fixed cell" % P_TARGET,
+        "state": "isotropic compression by the barostat to P = %g (within 2%%), relaxed at fixed cell" % P_TARGET,
         "steps": {"compression": s_iso, "relaxation": s_rel},
     })
     s_tri = compress_axial(run, p0)

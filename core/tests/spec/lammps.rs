@@ -41,7 +41,7 @@ use serde_json::Value;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-const FIXTURES: [&str; 2] = ["spheres-iso", "spheres-tri"];
+const FIXTURES: [&str; 4] = ["spheres-iso", "spheres-tri", "discs-iso", "discs-tri"];
 
 fn dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/lammps")
