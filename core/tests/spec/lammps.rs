@@ -17,9 +17,12 @@
 //! force it reports per pair (`compute pair/local`, normal plus tangential
 //! part, added in the script) come from two evaluations of the same formula, a
 //! difference of a few $\varepsilon$ per term, bounded here by $16\varepsilon$.
-//! The volume is the product of the printed (exact, shortest round-trip) cell
-//! lengths in both codes: $4\varepsilon|\sigma_{ab}|$ covers it. Hence, with
-//! $S_{ab} = \frac1V\sum_c|\tilde l_a\tilde f_b|$ from the file,
+//! The volume is the product of the cell lengths in both codes (printed
+//! exactly, as shortest round-trip decimals), a rounding or two apart, and
+//! serde_json's default parser may read LAMMPS's stored stress one ulp off:
+//! $4\varepsilon|\sigma_{ab}|$ covers both. Hence, with
+//! $S_{ab} = \frac1V\sum_c|\tilde l_a\tilde f_b|$ from the file (the factor
+//! $1+3p$ turns it into a bound on the exact sum),
 //! $$|\sigma^{\rm mohr}_{ab} - \sigma^{\rm LAMMPS}_{ab}| \le
 //! \bigl(2p + p^2 + 18\varepsilon + 2\gamma_{N_c}\bigr)(1+3p)\,S_{ab}
 //! + 4\varepsilon|\sigma^{\rm LAMMPS}_{ab}|.$$
