@@ -7,6 +7,7 @@ mod cli_drive;
 mod cli_drive_2d;
 mod cli_drive_golden;
 mod cli_elastic;
+mod cli_lammps;
 mod cli_rules;
 mod common;
 mod contract;

@@ -8,6 +8,7 @@ mod driver;
 mod equivalence;
 mod granular;
 mod identities;
+mod lammps;
 mod microplane_elastic;
 mod network;
 mod plasticity;
