@@ -44,7 +44,8 @@ use serde_json::Value;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-const FIXTURES: [&str; 4] = ["spheres-iso", "spheres-tri", "discs-iso", "discs-tri"];
+/// The four packings (used by `network.rs` too).
+pub(crate) const FIXTURES: [&str; 4] = ["spheres-iso", "spheres-tri", "discs-iso", "discs-tri"];
 
 fn dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/lammps")
@@ -57,7 +58,7 @@ fn json(path: &Path) -> Value {
 
 /// The fixture `name`: the contacts read with their cell, LAMMPS's record, and
 /// the provenance of its dimension.
-fn load(name: &str) -> (DemData, Value, Value) {
+pub(crate) fn load(name: &str) -> (DemData, Value, Value) {
     let cell = dir().join(format!("{name}-cell.json"));
     let cell = CellVectors::from_json(
         &std::fs::read_to_string(&cell).expect("cell sidecar"),

@@ -256,49 +256,58 @@ fn the_expansion_reproduces_the_moments_up_to_its_order() {
 
 /// The identity on every built-in rule, selected by its certified degree;
 /// the errors per rule are printed (`--nocapture`) for the closing note.
+/// The identity on the network `a` called `label`: the order-4 and order-6
+/// calibrations give eq. 16 to [`TOL`] on every built-in rule of degree
+/// ≥ K + 4 and miss it by more than [`FAILS`] on every rule below.
+fn identity_on<const D: usize, const M: usize>(label: &str, a: &Assembly<D>)
+where
+    Dim<D>: MandelDim<M> + Certified<D>,
+{
+    let fabric = Network::new(a).expect("stiffnesses").fabric();
+    let network = a.voigt_tensor::<M>().expect("stiffnesses");
+    for order in [Order::Four, Order::Six] {
+        let need = required_degree(order) as usize;
+        let (mut exact, mut inexact) = (0, 0);
+        for rule in <Dim<D> as Certified<D>>::rules() {
+            let p = <Dim<D> as Certified<D>>::degree(rule);
+            let model =
+                from_expansion(&fabric, order, rule).expect("a moderate anisotropy stays positive");
+            let e = rel(&model_voigt::<D, M>(&model), &network);
+            println!(
+                "identity D={D} {label} K={} rule={} degree={p} rel={e:.3e}",
+                order.degree(),
+                rule.meta().name
+            );
+            if p >= need {
+                assert!(
+                    e <= TOL,
+                    "{label}: {}: degree {p} ≥ {need} but rel {e:e}",
+                    rule.meta().name
+                );
+                exact += 1;
+            } else {
+                assert!(
+                    e > FAILS,
+                    "{label}: {}: degree {p} < {need} yet rel {e:e}",
+                    rule.meta().name
+                );
+                inexact += 1;
+            }
+        }
+        assert!(
+            exact > 0 && inexact > 0,
+            "D = {D}, K = {}: both sides tested",
+            order.degree()
+        );
+    }
+}
+
 fn identity<const D: usize, const M: usize>()
 where
     Dim<D>: MandelDim<M> + MonteCarlo<D> + Certified<D>,
 {
     for seed in [1, 2] {
-        let a = anisotropic::<D>(3000, seed);
-        let fabric = Network::new(&a).expect("stiffnesses").fabric();
-        let network = a.voigt_tensor::<M>().expect("stiffnesses");
-        for order in [Order::Four, Order::Six] {
-            let need = required_degree(order) as usize;
-            let (mut exact, mut inexact) = (0, 0);
-            for rule in <Dim<D> as Certified<D>>::rules() {
-                let p = <Dim<D> as Certified<D>>::degree(rule);
-                let model = from_expansion(&fabric, order, rule)
-                    .expect("a moderate anisotropy stays positive");
-                let e = rel(&model_voigt::<D, M>(&model), &network);
-                println!(
-                    "identity D={D} seed={seed} K={} rule={} degree={p} rel={e:.3e}",
-                    order.degree(),
-                    rule.meta().name
-                );
-                if p >= need {
-                    assert!(
-                        e <= TOL,
-                        "{}: degree {p} ≥ {need} but rel {e:e}",
-                        rule.meta().name
-                    );
-                    exact += 1;
-                } else {
-                    assert!(
-                        e > FAILS,
-                        "{}: degree {p} < {need} yet rel {e:e}",
-                        rule.meta().name
-                    );
-                    inexact += 1;
-                }
-            }
-            assert!(
-                exact > 0 && inexact > 0,
-                "D = {D}, K = {}: both sides tested",
-                order.degree()
-            );
-        }
+        identity_on::<D, M>(&format!("seed={seed}"), &anisotropic::<D>(3000, seed));
     }
 }
 
@@ -306,6 +315,19 @@ where
 fn the_model_voigt_tensor_is_eq16_on_every_rule_of_degree_k_plus_4() {
     identity::<2, 3>();
     identity::<3, 6>();
+}
+
+/// The same identity on the LAMMPS packings (`core/tests/fixtures/lammps`),
+/// their directions the branch vectors' (those of eq. 16).
+#[test]
+fn the_model_voigt_tensor_is_eq16_on_the_lammps_packings() {
+    for name in crate::lammps::FIXTURES {
+        let (data, ..) = crate::lammps::load(name);
+        match &data.assembly {
+            mohr_core::dem::DemAssembly::Two(a) => identity_on::<2, 3>(name, a),
+            mohr_core::dem::DemAssembly::Three(a) => identity_on::<3, 6>(name, a),
+        }
+    }
 }
 
 /// Order 2: exact iff dev F⁽⁴⁾ vanishes for both weightings. A network on
