@@ -47,6 +47,19 @@
 //! sphere model under plane strain. The summary line of a 2-D run says so
 //! and prints $C_N$, $C_T$.
 //!
+//! **Calibrated material.** A `[material]` table with `card = "CARD.toml"`
+//! (relative to the path file's directory; written by `mohr calibrate --out`,
+//! format in [`super::card`]) runs the anisotropic model
+//! [`Model::microplane_directional`] on the card's directions, eq. 47 with
+//! $C_N(\mathbf n_c)$, $C_T(\mathbf n_c)$:
+//! $\mathcal C = D\sum_cw_c[C_N(\mathbf n_c)\mathbf N_c\otimes\mathbf N_c + C_T(\mathbf n_c)\mathbf T_c^T\cdot\mathbf T_c]$,
+//! with `friction`, `yield`, `flow` and `hardening` from the table (the
+//! hardening bound $H > -C_T$ for every direction). The dimension is the card's
+//! `dim`. Refused with the fix (exit 2): `young` or `poisson` beside `card`
+//! (the card gives the elastic moduli), `--rule` or a `rule` in the file
+//! (the card's directions are the rule), a `dim` in the file other than the
+//! card's, and a card that does not validate.
+//!
 //! Outputs, in the output directory (checked before anything is computed):
 //! - exit 0: `STEM.history.csv` ([`mohr_core::driver::History::to_csv`]) and
 //!   `STEM.directions.csv` (final γ and opening per direction), both
@@ -70,12 +83,14 @@
 //!   (one row per direction of the rule, one of each antipodal pair).
 
 use super::Failure;
+use super::card;
 use mohr_core::Material;
 use mohr_core::driver::{
     Distribution, DriveError, History, LoadPath, Measure, Options, PathError, Record, Segment,
     stream,
 };
-use mohr_core::plasticity::{Law, Model};
+use mohr_core::microplane::DirectionalModuli;
+use mohr_core::plasticity::{Flow, Law, LawError, Model};
 use mohr_core::tensor::mandel::{Dim, MandelDim, component_names, from_mandel};
 use mohr_quadrature::{Rule, registry};
 use serde::Deserialize;
@@ -130,19 +145,60 @@ const fn row_bytes(m: usize) -> usize {
 /// and the `[material]` table ([`Material`]).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct Input {
+struct Input<T> {
     name: String,
     #[serde(default)]
     dim: Option<usize>,
     #[serde(default)]
     rule: Option<String>,
-    material: Material,
+    material: T,
     #[serde(rename = "segment", default)]
     segments: Vec<Segment>,
 }
 
+/// The `[material]` table of a calibrated material: the card (relative to
+/// the path file's directory) and the plastic parameters of [`Material`];
+/// `young` and `poisson` are read only to refuse them with the fix.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct CardMaterial {
+    card: PathBuf,
+    #[serde(default)]
+    young: Option<toml::Value>,
+    #[serde(default)]
+    poisson: Option<toml::Value>,
+    friction: f64,
+    #[serde(default, rename = "yield")]
+    yield_stress: f64,
+    #[serde(default = "non_associated")]
+    flow: Flow,
+    #[serde(default)]
+    hardening: f64,
+}
+
+fn non_associated() -> Flow {
+    Flow::NonAssociated
+}
+
+/// Whether the file's `[material]` table names a card (a lenient first
+/// look; the strict parse that follows reports any error).
+fn names_card(text: &str) -> bool {
+    #[derive(Deserialize)]
+    struct Probe {
+        material: Option<ProbeMaterial>,
+    }
+    #[derive(Deserialize)]
+    struct ProbeMaterial {
+        card: Option<toml::Value>,
+    }
+    toml::from_str::<Probe>(text)
+        .ok()
+        .and_then(|p| p.material)
+        .is_some_and(|m| m.card.is_some())
+}
+
 /// Parses the file text; errors name the file, the line and the field.
-fn parse(file: &Path, text: &str) -> Result<Input, Failure> {
+fn parse<T: serde::de::DeserializeOwned>(file: &Path, text: &str) -> Result<Input<T>, Failure> {
     toml::from_str(text).map_err(|e: toml::de::Error| {
         let line = e
             .span()
@@ -254,24 +310,97 @@ fn setup(
     })
 }
 
+/// The elastic part of a run's material in $D$ dimensions.
+enum Elastic<'a, const D: usize> {
+    /// Isotropic, from `[material]`'s $(E, \nu)$, on the run's rule.
+    Rule {
+        /// The material.
+        material: &'a Material,
+        /// The run's rule and where it came from.
+        setup: &'a Setup,
+        /// The rule.
+        rule: &'a Rule<D>,
+    },
+    /// Calibrated: the card's directions with their moduli.
+    Card {
+        /// The plastic law (its stiffnesses are replaced per direction).
+        law: Law,
+        /// The card's directions.
+        moduli: Vec<DirectionalModuli<D>>,
+        /// `card FILE`, for the messages.
+        name: String,
+    },
+}
+
 /// The model of a run, built in this one place from the dimension (`D`),
 /// the rule and the material: the isotropic microplane model on `points`
 /// (one direction of each antipodal pair of the run's rule), with the law of
-/// `[material]` in $D$ dimensions. (A calibrated, direction-dependent
-/// material, e.g. a card named in `[material]`, is built here too when it
-/// comes.)
+/// `[material]` in $D$ dimensions; or, for a card, the anisotropic model
+/// [`Model::microplane_directional`] on the card's directions (eq. 47 with
+/// $C_N(\mathbf n_c)$, $C_T(\mathbf n_c)$) with the law's friction, yield
+/// stress, hardening and flow rule.
 fn model<const D: usize, const M: usize>(
     file: &Path,
-    setup: &Setup,
-    points: &Rule<D>,
-    material: &Material,
+    elastic: &Elastic<'_, D>,
 ) -> Result<Model<D, M>, Failure>
 where
     Dim<D>: MandelDim<M>,
 {
-    let law = law::<D>(file, material)?;
-    Model::microplane_on_rule(points, law)
-        .map_err(|e| Failure::usage(format!("{} {}: {e}", setup.origin, setup.name)))
+    match elastic {
+        Elastic::Rule {
+            material,
+            setup,
+            rule,
+        } => {
+            let points = rule.directions().unwrap_or(rule);
+            let law = law::<D>(file, material)?;
+            Model::microplane_on_rule(points, law)
+                .map_err(|e| Failure::usage(format!("{} {}: {e}", setup.origin, setup.name)))
+        }
+        Elastic::Card { law, moduli, name } => {
+            Model::microplane_directional(moduli.iter().copied(), *law)
+                .map_err(|e| Failure::usage(format!("{}: {name}: {e}", file.display())))
+        }
+    }
+}
+
+/// The law of a card's `[material]` table: the plastic parameters, with the
+/// smallest $C_N$, $C_T$ of the card as the law's own stiffnesses (replaced
+/// per direction; the hardening bound $H > -C_T$ then holds for every
+/// direction). Errors name the field.
+fn card_law<const D: usize>(
+    file: &Path,
+    m: &CardMaterial,
+    moduli: &[DirectionalModuli<D>],
+) -> Result<Law, Failure> {
+    let min =
+        |f: fn(&DirectionalModuli<D>) -> f64| moduli.iter().map(f).fold(f64::INFINITY, f64::min);
+    let field = |e: &LawError| match e {
+        LawError::Friction { .. } => "friction",
+        LawError::Yield { .. } => "yield",
+        LawError::Hardening { .. } => "hardening",
+        LawError::Stiffness { .. } => "card",
+    };
+    Law::new(
+        min(|d| d.c_n),
+        min(|d| d.c_t),
+        m.friction,
+        m.yield_stress,
+        m.flow,
+    )
+    .and_then(|law| law.with_hardening(m.hardening))
+    .map_err(|e| {
+        let note = if matches!(e, LawError::Hardening { .. }) {
+            " (C_T here is the smallest tangential modulus of the card's directions)"
+        } else {
+            ""
+        };
+        Failure::usage(format!(
+            "{}: material.{}: {e}{note}",
+            file.display(),
+            field(&e)
+        ))
+    })
 }
 
 /// The output directory, created if missing; refused if it is not a
@@ -395,8 +524,9 @@ struct Seen<const D: usize, const M: usize> {
 fn summary<const D: usize, const M: usize>(
     seen: &Seen<D, M>,
     model: &Model<D, M>,
-    rule: &Rule<D>,
-    rule_name: &str,
+    distribution: Option<Distribution<D>>,
+    label: &str,
+    card: bool,
     files: &[PathBuf; 2],
 ) -> String
 where
@@ -404,13 +534,15 @@ where
 {
     let h = &seen.state;
     let mut line = format!(
-        "{}: {} steps, {} Newton iterations, rule {rule_name} ({} directions)",
+        "{}: {} steps, {} Newton iterations, {label} ({} directions)",
         h.name,
         seen.steps,
         seen.iterations,
         h.directions.len()
     );
-    if D == 2 {
+    if D == 2 && card {
+        line.push_str("; 2-D discs, C_N(n), C_T(n) per direction from the card");
+    } else if D == 2 {
         let law = model.law();
         line.push_str(&format!(
             "; 2-D discs in plane strain, C_N = 2λ+2μ = {:.4e}, C_T = 2μ-2λ = {:.4e} (λ, μ of E, ν)",
@@ -436,7 +568,7 @@ where
             100.0 * last.open
         ));
     }
-    if let Ok(d) = Distribution::new(h, rule) {
+    if let Some(d) = distribution {
         let peak = d.peak(Measure::Sliding);
         let n: Vec<String> = peak.direction.iter().map(|x| format!("{x:.3}")).collect();
         line.push_str(&format!(
@@ -458,7 +590,10 @@ pub fn run(args: &Args) -> Result<(), Failure> {
     let file = &args.path;
     let text = std::fs::read_to_string(file)
         .map_err(|e| Failure::usage(format!("cannot read {}: {e}", file.display())))?;
-    let input = parse(file, &text)?;
+    if names_card(&text) {
+        return run_card(args, &text);
+    }
+    let input: Input<Material> = parse(file, &text)?;
     let path = LoadPath {
         name: input.name,
         dim: input.dim,
@@ -472,30 +607,122 @@ pub fn run(args: &Args) -> Result<(), Failure> {
             return Err(e);
         }
     };
+    let label = format!("rule {}", setup.name);
+    let material = &input.material;
     match &setup.rules {
-        Rules::Sphere(rule) => run_in::<3, 6>(args, &path, &input.material, &setup, rule),
-        Rules::Circle(rule) => run_in::<2, 3>(args, &path, &input.material, &setup, rule),
+        Rules::Sphere(rule) => {
+            let rule = Elastic::Rule {
+                material,
+                setup: &setup,
+                rule,
+            };
+            run_in::<3, 6>(args, &path, &rule, &label, &setup.why)
+        }
+        Rules::Circle(rule) => {
+            let rule = Elastic::Rule {
+                material,
+                setup: &setup,
+                rule,
+            };
+            run_in::<2, 3>(args, &path, &rule, &label, &setup.why)
+        }
     }
 }
 
-/// [`run`] in $D$ dimensions, on `rule`.
+/// [`run`] for a `[material]` table that names a card: the card's
+/// directions and dimension, with the fix for `young`/`poisson` beside the
+/// card, a rule beside it, or a `dim` that is not the card's.
+fn run_card(args: &Args, text: &str) -> Result<(), Failure> {
+    let file = &args.path;
+    let input: Input<CardMaterial> = parse(file, text)?;
+    let m = &input.material;
+    let shown = file.display();
+    for (key, given) in [("young", &m.young), ("poisson", &m.poisson)] {
+        if given.is_some() {
+            return Err(Failure::usage(format!(
+                "{shown}: material.{key} beside material.card: the card gives the elastic moduli per direction (C_N, C_T of eq. 47); remove young and poisson, or remove card for an isotropic material"
+            )));
+        }
+    }
+    let recalibrate =
+        "for another rule, recalibrate: `mohr calibrate NETWORK.csv … --rule NAME --out CARD.toml`";
+    if let Some(r) = &args.rule {
+        return Err(Failure::usage(format!(
+            "--rule {r} beside material.card in {shown}: the card's directions are the run's rule; remove --rule ({recalibrate})"
+        )));
+    }
+    if let Some(r) = &input.rule {
+        return Err(Failure::usage(format!(
+            "{shown}: rule = \"{r}\" beside material.card: the card's directions are the run's rule; remove `rule` ({recalibrate})"
+        )));
+    }
+    let card_path = file
+        .parent()
+        .map_or_else(|| m.card.clone(), |dir| dir.join(&m.card));
+    let card = card::read(&card_path).map_err(|e| Failure::usage(format!("{shown}: {e}")))?;
+    let path = LoadPath {
+        name: input.name,
+        dim: input.dim,
+        segments: input.segments,
+    };
+    let declared = path
+        .declared_dim()
+        .map_err(|e| Failure::usage(format!("{shown}: {e}")))?;
+    if let Some(d) = declared.filter(|&d| d != card.dim) {
+        return Err(Failure::usage(format!(
+            "{shown}: dim = {d}, but the card {} has dim = {}; make them agree (calibrate a {d}-D network, or change `dim`)",
+            card_path.display(),
+            card.dim
+        )));
+    }
+    let label = format!("card {}", card_path.display());
+    let why = format!("the card {} has dim = 2", card_path.display());
+    if card.dim == 2 {
+        run_on_card::<2, 3>(args, m, &card, &path, &label, &why)
+    } else {
+        run_on_card::<3, 6>(args, m, &card, &path, &label, &why)
+    }
+}
+
+/// [`run_card`] in $D$ dimensions (the card's `dim`).
+fn run_on_card<const D: usize, const M: usize>(
+    args: &Args,
+    m: &CardMaterial,
+    card: &card::Card,
+    path: &LoadPath,
+    label: &str,
+    why: &str,
+) -> Result<(), Failure>
+where
+    Dim<D>: MandelDim<M>,
+{
+    let moduli = card.moduli::<D>().unwrap_or_default();
+    let law = card_law(&args.path, m, &moduli)?;
+    let elastic = Elastic::Card {
+        law,
+        moduli,
+        name: label.to_string(),
+    };
+    run_in::<D, M>(args, path, &elastic, label, why)
+}
+
+/// [`run`] in $D$ dimensions, with the elastic part `elastic`; `label`
+/// names the rule or card in the summary, `why` says why a run is 2-D.
 fn run_in<const D: usize, const M: usize>(
     args: &Args,
     path: &LoadPath,
-    material: &Material,
-    setup: &Setup,
-    rule: &Rule<D>,
+    elastic: &Elastic<'_, D>,
+    label: &str,
+    why: &str,
 ) -> Result<(), Failure>
 where
     Dim<D>: MandelDim<M>,
 {
     let file = &args.path;
-    let points = rule.directions().unwrap_or(rule);
-    let model = model::<D, M>(file, setup, points, material)?;
-    let rule_name = &setup.name;
+    let model = model::<D, M>(file, elastic)?;
     path.resolve::<D, M>().map_err(|e| {
         let why = match e {
-            PathError::OutOfPlane { .. } => format!("; the run is 2-D because {}", setup.why),
+            PathError::OutOfPlane { .. } => format!("; the run is 2-D because {why}"),
             _ => String::new(),
         };
         Failure::usage(format!("{}: {e}{why}", file.display()))
@@ -558,7 +785,24 @@ where
     match outcome {
         Ok(_) => {
             let files = publish(dir, &stem, "", (csv, tmp), &seen.state)?;
-            super::print_out(&summary(&seen, &model, points, rule_name, &files))
+            let h = &seen.state;
+            let (distribution, card) = match elastic {
+                Elastic::Rule { rule, .. } => (
+                    Distribution::new(h, rule.directions().unwrap_or(rule)).ok(),
+                    false,
+                ),
+                Elastic::Card { moduli, .. } => (
+                    Some(Distribution {
+                        directions: h.directions.clone(),
+                        weights: moduli.iter().map(|m| m.weight).collect(),
+                        gamma: h.gamma.clone(),
+                        opening: h.opening.clone(),
+                    }),
+                    true,
+                ),
+            };
+            let line = summary(&seen, &model, distribution, label, card, &files);
+            super::print_out(&line)
         }
         Err(e @ DriveError::Diverged { .. }) => {
             let files = publish(dir, &stem, ".incomplete", (csv, tmp), &seen.state)?;

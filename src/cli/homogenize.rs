@@ -4,8 +4,9 @@
 //! the anisotropy measure, and the equivalent microplane moduli (Table 1).
 
 use super::Failure;
+use super::contacts::{VolumeArgs, volume};
 use super::moduli::num;
-use mohr_core::dem::{self, BranchSource, CellVectors, DemAssembly, DemData, ForceColumns, Volume};
+use mohr_core::dem::{self, BranchSource, DemAssembly, DemData, ForceColumns};
 use mohr_core::elasticity::moduli::VolumetricDeviatoricTangential;
 use mohr_core::granular::Assembly;
 use mohr_core::tensor::mandel::{self, Dim, MandelDim, MandelMatrix};
@@ -15,7 +16,6 @@ use std::path::PathBuf;
 
 /// Arguments of `mohr homogenize`.
 #[derive(Debug, clap::Args)]
-#[command(group(clap::ArgGroup::new("volume_source").required(true).args(["volume", "cell", "cell_vector"])))]
 #[command(
     after_help = "The CSV header names the columns: lx,ly[,lz] (branch vector from particle 1 \
 to particle 2), fx,fy[,fz] or fnx,fny[,fnz],ftx,fty[,ftz] (force ON PARTICLE 2, as DEM codes \
@@ -28,59 +28,15 @@ mohr homogenize ids.csv --positions positions.csv --cell-vector 4,0 --cell-vecto
 pub struct Args {
     /// The contact CSV.
     file: PathBuf,
-    /// Volume V of the assembly (the area in 2-D).
-    #[arg(long, allow_negative_numbers = true)]
-    volume: Option<f64>,
-    /// JSON sidecar with the periodic cell: {"cell": [[h1x,h1y,h1z],[h2x,…],[h3x,…]]}.
-    #[arg(long)]
-    cell: Option<PathBuf>,
-    /// One periodic cell vector, comma-separated; give it D times.
-    #[arg(long = "cell-vector", allow_negative_numbers = true)]
-    cell_vector: Vec<String>,
+    /// The volume: --volume, --cell or --cell-vector (shared with `mohr calibrate`).
+    #[command(flatten)]
+    volume: VolumeArgs,
     /// Particle positions id,x,y[,z], to rebuild branch vectors from id1,id2.
     #[arg(long)]
     positions: Option<PathBuf>,
     /// Output format.
     #[arg(long, default_value = "text", value_parser = ["text", "json"])]
     format: String,
-}
-
-fn volume(args: &Args) -> Result<Volume, Failure> {
-    if let Some(v) = args.volume {
-        return Ok(Volume::Given {
-            value: v,
-            source: "--volume".into(),
-        });
-    }
-    if let Some(path) = &args.cell {
-        let name = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| {
-            Failure::usage(format!(
-                "{name}: cannot read the cell sidecar: {e}; check the path"
-            ))
-        })?;
-        return CellVectors::from_json(&text, &name)
-            .map(Volume::Cell)
-            .map_err(|e| Failure::usage(e.to_string()));
-    }
-    let vectors = args
-        .cell_vector
-        .iter()
-        .map(|v| {
-            v.split(',')
-                .map(|x| x.trim().parse::<f64>())
-                .collect::<Result<Vec<f64>, _>>()
-                .map_err(|_| {
-                    Failure::usage(format!(
-                        "--cell-vector {v}: write the components comma-separated, e.g. --cell-vector 4,0,0"
-                    ))
-                })
-        })
-        .collect::<Result<_, _>>()?;
-    Ok(Volume::Cell(CellVectors {
-        vectors,
-        source: "--cell-vector".into(),
-    }))
 }
 
 fn tensor<const D: usize>(t: &Tensor2<D>) -> Value {
@@ -91,7 +47,7 @@ fn tensor<const D: usize>(t: &Tensor2<D>) -> Value {
     )
 }
 
-fn matrix<const M: usize>(m: &MandelMatrix<M>) -> Value {
+pub(super) fn matrix<const M: usize>(m: &MandelMatrix<M>) -> Value {
     json!(
         (0..M)
             .map(|i| (0..M).map(|j| m[(i, j)]).collect::<Vec<_>>())
@@ -102,7 +58,7 @@ fn matrix<const M: usize>(m: &MandelMatrix<M>) -> Value {
 /// `Ok` if every one of `values` is finite; else the error naming `what`
 /// and the input `columns` it is computed from (a non-finite result would
 /// print as `null`).
-fn finite<'a>(
+pub(super) fn finite<'a>(
     what: &str,
     columns: &str,
     values: impl IntoIterator<Item = &'a f64>,
@@ -255,11 +211,11 @@ where
     Ok(out)
 }
 
-fn f(v: &Value) -> String {
+pub(super) fn f(v: &Value) -> String {
     v.as_f64().map_or_else(|| v.to_string(), num)
 }
 
-fn rows(v: &Value) -> String {
+pub(super) fn rows(v: &Value) -> String {
     v.as_array()
         .map(|rows| {
             rows.iter()
@@ -401,7 +357,7 @@ fn text(s: &Value) -> String {
 
 /// Reads the contacts and prints the homogenized picture; malformed input exits 2.
 pub fn run(args: &Args) -> Result<(), Failure> {
-    let vol = volume(args)?;
+    let vol = volume(&args.volume)?;
     let data = dem::read(&args.file, args.positions.as_deref(), &vol)
         .map_err(|e| Failure::usage(e.to_string()))?;
     let s = match &data.assembly {

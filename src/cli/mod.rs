@@ -6,6 +6,9 @@
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
+mod calibrate;
+mod card;
+mod contacts;
 mod drive;
 mod fabric;
 mod homogenize;
@@ -28,7 +31,9 @@ const EXAMPLES: &str = "Examples:
   mohr rules check bazant-oh:37                        spherical-harmonic errors and certified degree
   mohr moduli --E 30000 --nu 0.2 --to microplane       C_N, C_T of eqs. 43-44
   mohr homogenize contacts.csv --volume 1000           stress, fabric, Voigt tensor of a DEM network
-  mohr drive docs/paths/simple-shear.toml --out runs   microplane material point along a load path";
+  mohr drive docs/paths/simple-shear.toml --out runs   microplane material point along a load path
+  mohr calibrate contacts.csv --volume 1000 --rule lebedev:9 --order 4 --out card.toml
+                                                       anisotropic microplane model of a DEM network";
 
 /// The subcommands.
 #[derive(Debug, Subcommand)]
@@ -57,6 +62,10 @@ pub enum Command {
     ///
     /// Example: mohr drive docs/paths/uniaxial-compression.toml --rule lebedev:59 --out results
     Drive(drive::Args),
+    /// Calibrate an anisotropic microplane model from a DEM contact network: fabric tensors, both Voigt tensors, and a material card for `mohr drive`.
+    ///
+    /// Example: mohr calibrate contacts.csv --volume 1000 --rule lebedev:9 --order 4 --out card.toml
+    Calibrate(calibrate::Args),
 }
 
 /// A failure to report: exit code and one-line message.
@@ -108,6 +117,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
         Command::Moduli(args) => moduli::run(&args),
         Command::Homogenize(args) => homogenize::run(&args),
         Command::Drive(args) => drive::run(&args),
+        Command::Calibrate(args) => calibrate::run(&args),
     }
 }
 

@@ -2,6 +2,7 @@
 //! module per subcommand (and `common`, the helper that runs the binary).
 
 mod cli;
+mod cli_calibrate;
 mod cli_drive;
 mod cli_drive_2d;
 mod cli_drive_golden;
