@@ -616,3 +616,55 @@ fn the_reader_refuses_a_normal_that_is_not_unit() {
     let err = read("lx,ly,nx,ny,nz\n1,0,1,0,0\n").expect_err("2-D with nz");
     assert!(err.to_string().contains("nz"), "{err}");
 }
+
+/// The plastic model built from a calibration has the calibration's tensor:
+/// `Model::microplane_directional(moduli, law).elastic_tangent()` is
+/// `network::model_voigt(&moduli)` (both eq. 47 with direction-dependent
+/// moduli; their summation orders differ). Tolerance: each of the two sums
+/// N direction terms bounded by $S = \sum_d D\,w_d(C_N + C_T)$ (the entries of
+/// $\mathbf N\otimes\mathbf N$ and $\mathbf T^T\mathbf T$ are at most 1), so each entry is within
+/// $(N + 8)\,u\,S$ of the exact one ($u$ the unit roundoff; 8 for the products
+/// inside a term); twice that, times 2 for margin, bounds the difference.
+fn model_tangent_is_model_voigt<const D: usize, const M: usize>(rule: &Rule<D>)
+where
+    Dim<D>: MandelDim<M> + MonteCarlo<D>,
+{
+    let law = mohr_core::plasticity::Law::coulomb(
+        1.0,
+        0.4,
+        30.0,
+        mohr_core::plasticity::Flow::Associated,
+    )
+    .expect("law");
+    let assembly = anisotropic::<D>(400, 11);
+    let network = Network::new(&assembly).expect("stiffnesses");
+    for moduli in [
+        from_expansion(&network.fabric(), Order::Four, rule).expect("positive"),
+        from_bins(&network.bins(rule)).expect("positive weights"),
+    ] {
+        let model = mohr_core::plasticity::Model::<D, M>::microplane_directional(
+            moduli.iter().copied(),
+            law,
+        )
+        .expect("model");
+        let voigt = model_voigt::<D, M>(&moduli);
+        let s: f64 = moduli
+            .iter()
+            .map(|p| D as f64 * p.weight * (p.c_n + p.c_t))
+            .sum();
+        let tol = 4.0 * (moduli.len() + 8) as f64 * f64::EPSILON * s;
+        let err = (model.elastic_tangent() - voigt).amax();
+        assert!(
+            err <= tol,
+            "D = {D}, {}: {err:e} > {tol:e}",
+            rule.meta().name
+        );
+        assert!(voigt.amax() > 0.1 * s, "a non-trivial tensor");
+    }
+}
+
+#[test]
+fn the_directional_model_has_the_calibrated_tensor() {
+    model_tangent_is_model_voigt::<3, 6>(&sphere("lebedev:9").expect("rule"));
+    model_tangent_is_model_voigt::<2, 3>(&circle("circle:16").expect("rule"));
+}
