@@ -68,6 +68,9 @@ pub struct Args {
     /// The volume: --volume, --cell or --cell-vector.
     #[command(flatten)]
     volume: VolumeArgs,
+    /// Particle positions id,x,y[,z], to rebuild branch vectors from id1,id2 (with a periodic cell).
+    #[arg(long)]
+    positions: Option<PathBuf>,
     /// The rule whose points carry the moduli (`mohr rules list`): on the sphere for a 3-D network, on the circle for a 2-D one.
     #[arg(long)]
     rule: String,
@@ -212,10 +215,11 @@ where
         None => from_bins(&network.bins(&rule)),
     }
     .map_err(|e| {
-        Failure::usage(format!(
-            "{}: {e} (for this network: --order 6 if it was lower, or --bins)",
-            data.file
-        ))
+        let fix = match order {
+            Some(Order::Six) | None => "--bins",
+            Some(_) => "--order 6 or --bins",
+        };
+        Failure::usage(format!("{}: {e}; here: {fix}", data.file))
     })?;
     let moduli_columns = "the weights |l|²kn/V, |l|²kt/V of the contacts";
     for m in &moduli {
@@ -380,7 +384,8 @@ pub fn run(args: &Args) -> Result<(), Failure> {
         card::owned(out).map_err(|e| Failure::usage(e.to_string()))?;
     }
     let vol = volume(&args.volume)?;
-    let data = dem::read(&args.file, None, &vol).map_err(|e| Failure::usage(e.to_string()))?;
+    let data = dem::read(&args.file, args.positions.as_deref(), &vol)
+        .map_err(|e| Failure::usage(e.to_string()))?;
     let (s, warnings, card_text) = match &data.assembly {
         DemAssembly::Two(a) => calibrate::<2, 3>(args, &data, a),
         DemAssembly::Three(a) => calibrate::<3, 6>(args, &data, a),
