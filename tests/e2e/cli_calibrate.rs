@@ -504,3 +504,46 @@ fn cal<'a>(file: &'a str, volume: &'a str, rule: &'a str, extra: &[&'a str]) -> 
     args.extend_from_slice(extra);
     args
 }
+
+/// With contact-normal columns the directions are those normals (here
+/// rotated away from the branch vectors by a fixed small angle about z, so
+/// they differ), and the order-4 identity still holds on them.
+#[test]
+fn contact_normals_replace_the_branch_directions() {
+    let dir = scratch("calibrate-normals");
+    let file = network(&dir, "net", 3, 200, 2.0);
+    let csv = fs::read_to_string(&file).expect("network");
+    let (c, s) = (0.3f64.cos(), 0.3f64.sin());
+    let mut out = String::from("lx,ly,lz,kn,kt,nx,ny,nz\n");
+    for line in csv.lines().skip(1) {
+        let x: Vec<f64> = line
+            .split(',')
+            .map(|v| v.parse().expect("number"))
+            .collect();
+        let norm = (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt();
+        let n = [
+            (c * x[0] - s * x[1]) / norm,
+            (s * x[0] + c * x[1]) / norm,
+            x[2] / norm,
+        ];
+        out += &format!("{line},{:?},{:?},{:?}\n", n[0], n[1], n[2]);
+    }
+    let normals = dir.join("normals.csv");
+    fs::write(&normals, out).expect("write");
+    let run = |f: &Path| {
+        json(&mohr(&cal(
+            f.to_str().expect("utf-8"),
+            "100",
+            "lebedev:9",
+            &["--order", "4", "--format", "json"],
+        )))
+    };
+    let (branch, given) = (run(&file), run(&normals));
+    assert_eq!(given["directions"], "contact normals nx,ny[,nz]");
+    assert_ne!(given["network_voigt"], branch["network_voigt"]);
+    let rel = relative(
+        &mandel(&given, "model_voigt"),
+        &mandel(&given, "network_voigt"),
+    );
+    assert!(rel <= 1e-12, "{rel:e}");
+}
