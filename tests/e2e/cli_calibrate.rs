@@ -492,8 +492,9 @@ fn refusals_exit_two_with_the_fix() {
     refused(
         &["drive", pl, "--out", o_],
         &[
-            "cannot read the card",
-            "relative to the path file's directory",
+            "the card ",
+            "cannot read it",
+            "relative to that file's directory",
         ],
     );
 }
