@@ -74,6 +74,31 @@ fn exit_2_prints_nothing_and_writes_nothing_for_every_command() {
             "1".into(),
         ],
         vec!["drive".into(), d("bad.toml"), "--out".into(), d("runs")],
+        vec![
+            "calibrate".into(),
+            d("bad.csv"),
+            "--volume".into(),
+            "1".into(),
+            "--rule".into(),
+            "circle:16".into(),
+            "--order".into(),
+            "4".into(),
+            "--out".into(),
+            d("card.toml"),
+        ],
+        // A negative order-4 expansion (the cubic lattice's three axes).
+        vec![
+            "calibrate".into(),
+            fixture("core/tests/fixtures/dem/cubic-lattice.csv"),
+            "--volume".into(),
+            "27".into(),
+            "--rule".into(),
+            "lebedev:9".into(),
+            "--order".into(),
+            "4".into(),
+            "--out".into(),
+            d("card.toml"),
+        ],
     ];
     for args in &cases {
         let args: Vec<&str> = args.iter().map(String::as_str).collect();
@@ -91,10 +116,11 @@ fn exit_2_prints_nothing_and_writes_nothing_for_every_command() {
 /// Every number of a JSON value is finite: serde_json writes a NaN or an
 /// infinity as `null`, which must never stand for a number. The one `null`
 /// allowed is a value that does not exist: the certified `degree` of a
-/// rule that claims none (Monte Carlo, Fibonacci).
+/// rule that claims none (Monte Carlo, Fibonacci), and the `required_degree`
+/// of a calibration that has no identity to need one (`calibrate --bins`).
 fn all_finite(v: &Value, at: &str) {
     match v {
-        Value::Null if at.ends_with(".degree") => {}
+        Value::Null if at.ends_with(".degree") || at.ends_with(".required_degree") => {}
         Value::Null => panic!("{at}: null where a number would be"),
         Value::Number(n) => assert!(n.as_f64().is_some_and(f64::is_finite), "{at}: {n}"),
         Value::Array(a) => {
@@ -181,8 +207,27 @@ fn every_number_printed_on_exit_0_is_finite() {
         no_non_finite_text(&ok(&["rules", "check", rule]), rule);
     }
     no_non_finite_text(&ok(&["rules", "list"]), "rules list");
+    for (name, rule) in [("spheres-tri", "lebedev:9"), ("discs-tri", "circle:16")] {
+        let csv = fixture(&format!("core/tests/fixtures/lammps/{name}-contacts.csv"));
+        let cell = fixture(&format!("core/tests/fixtures/lammps/{name}-cell.json"));
+        for calibration in [&["--order", "4"][..], &["--bins"][..]] {
+            let mut args = vec!["calibrate", &csv, "--cell", &cell, "--rule", rule];
+            args.extend(calibration);
+            no_non_finite_text(&ok(&args), name);
+            args.extend(["--format", "json"]);
+            all_finite(&json(&args), name);
+        }
+    }
     let report = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/report/index.md");
     no_non_finite_text(&fs::read_to_string(report).expect("report"), "report");
+}
+
+/// A file of the repository, by its absolute path.
+fn fixture(relative: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join(relative)
+        .display()
+        .to_string()
 }
 
 /// A reader that stops early (`mohr rules show … | head`) is not an error:
