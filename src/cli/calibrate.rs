@@ -45,6 +45,7 @@ use mohr_core::network::fabric::mandel4;
 use mohr_core::network::{
     DirectionSource, Expansion, Moments, Network, Order, SymmetricTensor, from_bins,
     from_expansion, model_voigt, required_degree,
+    symmetric::{multi_indices, multinomial},
 };
 use mohr_core::tensor::mandel::{self, Dim, MandelDim};
 use mohr_quadrature::{Rule, registry};
@@ -59,7 +60,7 @@ use std::path::PathBuf;
 optional nx,ny[,nz] contact normals replace the branch directions. No z columns: 2-D, \
 and the rule must be on the circle (circle:N); else on the sphere.\n\
 Examples:\n  mohr calibrate contacts.csv --volume 1000 --rule lebedev:9 --order 4\n  \
-mohr calibrate contacts.csv --cell cell.json --rule lebedev:59 --bins --out card.toml\n  \
+mohr calibrate contacts.csv --cell cell.json --rule lebedev:17 --bins --out card.toml\n  \
 mohr calibrate discs.csv --volume 400 --rule circle:32 --order 6 --format json"
 )]
 pub struct Args {
@@ -147,6 +148,42 @@ fn square<const D: usize>(t: Option<&SymmetricTensor<D>>) -> Value {
 }
 
 /// The fabric of one weighting: $\mathbf F^{(2)}$, $\mathbf F^{(4)}$ (Mandel),
+/// $\lVert\mathbf A - \mathbf B\rVert/\lVert\mathbf B\rVert$ (Frobenius) of
+/// component lists, both scaled by the largest magnitude of `b` first, so
+/// that neither the squares overflow nor underflow (the measure does not
+/// depend on the units); 0 when `b` is zero.
+/// Each squared difference is weighted by `weight(i)` (the multiplicity of a
+/// distinct component of a symmetric tensor, 1 for a Mandel matrix).
+fn relative(a: impl IntoIterator<Item = f64>, b: &[f64], weight: impl Fn(usize) -> f64) -> f64 {
+    let s = b.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    if s == 0.0 {
+        return 0.0;
+    }
+    let (num, den) = a
+        .into_iter()
+        .zip(b)
+        .enumerate()
+        .fold((0.0, 0.0), |(n, d), (i, (x, y))| {
+            let (x, y, w) = (x / s, y / s, weight(i));
+            (n + w * (x - y) * (x - y), d + w * y * y)
+        });
+    (num / den).sqrt()
+}
+
+/// $\lVert\operatorname{dev}\mathbf F\rVert/\lVert\mathbf F\rVert$ by [`relative`]
+/// ($\mathbf F - \operatorname{dev}\mathbf F$ is the isotropic part).
+fn anisotropy<const D: usize>(t: &SymmetricTensor<D>) -> f64 {
+    let dev = t.deviator();
+    let iso = t
+        .components()
+        .iter()
+        .zip(dev.components())
+        .map(|(x, d)| x - d);
+    // ‖dev F‖ = ‖F − iso F‖, each distinct component counted with its multiplicity.
+    let alphas = multi_indices::<D>(t.order());
+    relative(iso, t.components(), |i| multinomial(&alphas[i]))
+}
+
 /// $D_0$, $\mathbf D_{(2)}$, $\mathbf D_{(4)}$ and the anisotropy measures.
 fn weighting<const D: usize, const M: usize>(m: &Moments<D>) -> Result<Value, Failure>
 where
@@ -158,15 +195,7 @@ where
         m.moment(2).cloned().unwrap_or_else(|| zero(2)),
         m.moment(4).cloned().unwrap_or_else(|| zero(4)),
     );
-    let relative = |t: &SymmetricTensor<D>| {
-        let n = t.norm();
-        if n > 0.0 {
-            t.deviator().norm() / n
-        } else {
-            0.0
-        }
-    };
-    let (r2, r4) = (relative(&f2), relative(&f4));
+    let (r2, r4) = (anisotropy(&f2), anisotropy(&f4));
     let d2 = e.tensor(2).cloned().unwrap_or_else(|| zero(2));
     let d4 = e.tensor(4).cloned().unwrap_or_else(|| zero(4));
     let all = [&f2, &f4, &d2, &d4];
@@ -200,6 +229,20 @@ where
 {
     let rule = <On as Registry<D>>::rule(&args.rule)?;
     let usage = |e: mohr_core::network::NetworkError| Failure::usage(format!("{}: {e}", data.file));
+    if let Some((i, (k_n, k_t))) = a
+        .contacts()
+        .iter()
+        .enumerate()
+        .filter_map(|(i, c)| c.stiffness().map(|k| (i, k)))
+        .find(|(_, (k_n, k_t))| !(*k_n > 0.0 && *k_t > 0.0))
+    {
+        return Err(Failure::usage(format!(
+            "{}: contact {} (data row {}) has k_N = {k_n}, k_T = {k_t}; a calibrated microplane needs C_N, C_T > 0, so every contact needs kn > 0 and kt > 0",
+            data.file,
+            i + 1,
+            i + 1
+        )));
+    }
     let mut network = Network::new(a).map_err(usage)?;
     if let Some(normals) = data.normal_vectors::<D>() {
         network = network.with_normals(&normals).map_err(usage)?;
@@ -225,6 +268,27 @@ where
     for m in &moduli {
         finite("a calibrated modulus", moduli_columns, &[m.c_n, m.c_t])?;
     }
+    let empty = moduli
+        .iter()
+        .filter(|m| !(m.c_n > 0.0 && m.c_t > 0.0))
+        .count();
+    if empty > 0 {
+        let why = match order {
+            None => "receive no contact in the binning (C_N = C_T = 0 there)",
+            Some(_) => "get a modulus of zero",
+        };
+        return Err(Failure::usage(format!(
+            "{}: {empty} of the {} directions of rule {} {why}, and a microplane needs positive moduli; use a rule with fewer points{}",
+            data.file,
+            moduli.len(),
+            rule.meta().name,
+            if order.is_none() {
+                ", or --order 4"
+            } else {
+                ""
+            }
+        )));
+    }
     let network_voigt = fabric.voigt::<M>();
     let model = model_voigt::<D, M>(&moduli);
     finite(
@@ -237,7 +301,7 @@ where
         moduli_columns,
         model.iter(),
     )?;
-    let difference = (model - network_voigt).norm() / network_voigt.norm();
+    let difference = relative(model.iter().copied(), network_voigt.as_slice(), |_| 1.0);
     finite(
         "the relative difference of the Voigt tensors",
         moduli_columns,
@@ -265,8 +329,8 @@ where
             if k == Order::Two {
                 warnings.push(format!(
                     "order 2 reproduces eq. 16 only if dev F4 of the |l|²kn and |l|²kt weightings vanish (here {:.3e} and {:.3e} relative): the difference includes the truncation of the order-4 moments; --order 4 is exact",
-                    fabric.normal.moment(4).map_or(0.0, |t| t.deviator().norm() / t.norm().max(f64::MIN_POSITIVE)),
-                    fabric.tangential.moment(4).map_or(0.0, |t| t.deviator().norm() / t.norm().max(f64::MIN_POSITIVE)),
+                    fabric.normal.moment(4).map_or(0.0, anisotropy),
+                    fabric.tangential.moment(4).map_or(0.0, anisotropy),
                 ));
             }
             json!({ "kind": "expansion", "order": k.degree() })
@@ -340,8 +404,12 @@ fn text(s: &Value) -> String {
             .map_or("none".to_string(), |d| d.to_string()),
         match s["calibration"]["order"].as_u64() {
             Some(k) => format!(
-                "order-{k} expansion (the identity with eq. 16 needs K ≥ 4 and degree ≥ {})",
-                s["required_degree"]
+                "order-{k} expansion (the identity with eq. 16 holds for K ≥ 4 on a rule of degree ≥ K + 4{})",
+                if k >= 4 {
+                    format!(", here {}", s["required_degree"])
+                } else {
+                    "; order 2 only if dev F4 vanishes".to_string()
+                }
             ),
             None => "Voronoi binning".to_string(),
         }
@@ -394,7 +462,8 @@ pub fn run(args: &Args) -> Result<(), Failure> {
         // The card must read back as `mohr drive` reads it.
         card::parse(out, text).map_err(|e| {
             Failure::usage(format!(
-                "the calibrated card does not validate: {e}; use a rule with positive weights"
+                "the card calibrated on rule {} does not validate: {e}; choose a rule whose weights are positive and sum to one to n·ε (`mohr rules list`)",
+                args.rule
             ))
         })?;
         card::save(out, text).map_err(|e| Failure::runtime(e.to_string()))?;

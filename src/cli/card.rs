@@ -40,8 +40,8 @@ use serde::Deserialize;
 use std::path::{Path, PathBuf};
 use thiserror::Error;
 
-/// The first line of every card mohr writes.
-pub const MARKER: &str = "# mohr material card";
+/// The first line of every card mohr writes, whole.
+pub const MARKER: &str = "# mohr material card: anisotropic microplane moduli (eq. 47)";
 
 /// The tolerance on the length of a card's normal, that of the model.
 const UNIT_TOLERANCE: f64 = 1e-12;
@@ -74,12 +74,12 @@ pub fn to_toml<const D: usize>(moduli: &[DirectionalModuli<D>], p: &Provenance) 
         |d| format!("degree {d}"),
     );
     let mut t = format!(
-        "{MARKER}: anisotropic microplane moduli (eq. 47)\n\
+        "{MARKER}\n\
          # network: {}, {} contacts, V = {:?}, directions: {}\n\
          # rule: {} ({degree}, {} points); calibration: {}\n\
          # written by mohr {}\n\
          dim = {D}\n",
-        p.network.replace('\n', " "),
+        p.network.replace(char::is_control, "\u{fffd}"),
         p.contacts,
         p.volume,
         p.directions,
@@ -188,6 +188,14 @@ pub enum CardError {
         points: usize,
         /// $N\varepsilon$.
         tolerance: f64,
+    },
+    /// `--out` names a directory, or a directory that does not exist.
+    #[error("--out {card}: {why}; give the path of a card file in an existing directory")]
+    NotAFile {
+        /// The target.
+        card: PathBuf,
+        /// What it is.
+        why: &'static str,
     },
     /// `--out` names a file that is not a card mohr wrote.
     #[error(
@@ -344,10 +352,27 @@ pub fn read(card: &Path) -> Result<Card, CardError> {
 /// before anything is computed).
 ///
 /// # Errors
-/// [`CardError::NotOwned`].
+/// [`CardError::NotAFile`], [`CardError::NotOwned`].
 pub fn owned(target: &Path) -> Result<(), CardError> {
+    let not = |why| CardError::NotAFile {
+        card: target.to_path_buf(),
+        why,
+    };
+    if target.is_dir() || target.as_os_str().to_string_lossy().ends_with('/') {
+        return Err(not("a directory, not a file"));
+    }
+    let parent = target
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    if !parent.is_dir() {
+        return Err(not("its directory does not exist"));
+    }
     if !target.exists() {
         return Ok(());
+    }
+    if !target.is_file() {
+        return Err(not("not a regular file (a device or a pipe)"));
     }
     // The first line only (a foreign file may be large).
     let first = std::fs::File::open(target).ok().and_then(|f| {
@@ -359,7 +384,7 @@ pub fn owned(target: &Path) -> Result<(), CardError> {
             .map(|_| line.trim_end().to_string())
     });
     match first {
-        Some(line) if line.starts_with(MARKER) && target.is_file() => Ok(()),
+        Some(line) if line == MARKER => Ok(()),
         _ => Err(CardError::NotOwned {
             card: target.to_path_buf(),
         }),

@@ -82,7 +82,8 @@
 //! - history, 3-D: `step,segment,eps11,eps22,eps33,eps23,eps13,eps12,sig11,…,sig12,iterations,substeps,residual,sliding,open`;
 //!   2-D: `step,segment,eps11,eps22,eps12,sig11,sig22,sig12,iterations,substeps,residual,sliding,open`.
 //! - directions, 3-D: `n1,n2,n3,gamma,opening`; 2-D: `n1,n2,gamma,opening`
-//!   (one row per direction of the rule, one of each antipodal pair).
+//!   (one row per direction of the rule, one of each antipodal pair; with a
+//!   card, one row per direction of the card, which lists both of a pair).
 
 use super::Failure;
 use super::card;
@@ -299,10 +300,10 @@ fn setup(
             },
         }
     };
-    let why = if declared == Some(2) {
-        "the file says dim = 2".to_string()
-    } else {
-        format!("{named} is a rule on the circle")
+    let why = match (&rules, declared) {
+        (_, Some(d)) => format!("the file says dim = {d}"),
+        (Rules::Circle(_), None) => format!("{named} is a rule on the circle"),
+        (Rules::Sphere(_), None) => format!("{named} is a rule on the sphere"),
     };
     Ok(Setup {
         rules,
@@ -435,21 +436,25 @@ fn output_dir(dir: &Path, stem: &str) -> Result<(), Failure> {
 struct Temporary {
     path: PathBuf,
     kept: bool,
+    /// Whether this run created the file (only then is it removed).
+    created: std::cell::Cell<bool>,
 }
 
 impl Temporary {
-    /// The temporary of `dir/name`: `dir/.name.tmp`.
+    /// The temporary of `dir/name` ([`crate::temporary_beside`]).
     fn new(dir: &Path, name: &str) -> Self {
         Self {
-            path: dir.join(format!(".{name}.tmp")),
+            path: crate::temporary_beside(&dir.join(name)),
             kept: false,
+            created: std::cell::Cell::new(false),
         }
     }
 
+    /// Creates it, never over an existing file.
     fn create(&self) -> Result<BufWriter<File>, Failure> {
-        File::create(&self.path)
-            .map(BufWriter::new)
-            .map_err(|e| self.failure(&e))
+        let file = crate::create_exclusive(&self.path).map_err(|e| self.failure(&e))?;
+        self.created.set(true);
+        Ok(BufWriter::new(file))
     }
 
     fn failure(&self, e: &std::io::Error) -> Failure {
@@ -467,7 +472,7 @@ impl Temporary {
 
 impl Drop for Temporary {
     fn drop(&mut self) {
-        if !self.kept {
+        if self.created.get() && !self.kept {
             let _ = std::fs::remove_file(&self.path);
         }
     }
@@ -556,11 +561,12 @@ where
 {
     let h = &seen.state;
     let mut line = format!(
-        "{}: {} steps, {} Newton iterations, {label} ({} directions)",
+        "{}: {} steps, {} Newton iterations, {label} ({} direction{})",
         h.name,
         seen.steps,
         seen.iterations,
-        h.directions.len()
+        h.directions.len(),
+        if h.directions.len() == 1 { "" } else { "s" }
     );
     if D == 2 && card {
         line.push_str("; 2-D discs, C_N(n), C_T(n) per direction from the card");
@@ -697,7 +703,7 @@ fn run_card(args: &Args, text: &str) -> Result<(), Failure> {
         )));
     }
     let label = format!("card {}", card_path.display());
-    let why = format!("the card {} has dim = 2", card_path.display());
+    let why = format!("the card {} has dim = {}", card_path.display(), card.dim);
     if card.dim == 2 {
         run_on_card::<2, 3>(args, m, &card, &path, &label, &why)
     } else {
@@ -728,7 +734,8 @@ where
 }
 
 /// [`run`] in $D$ dimensions, with the elastic part `elastic`; `label`
-/// names the rule or card in the summary, `why` says why a run is 2-D.
+/// names the rule or card in the summary, `why` says why the run has its
+/// dimension (added to a message about a missing or out-of-plane component).
 fn run_in<const D: usize, const M: usize>(
     args: &Args,
     path: &LoadPath,
@@ -743,7 +750,9 @@ where
     let model = model::<D, M>(file, elastic)?;
     path.resolve::<D, M>().map_err(|e| {
         let why = match e {
-            PathError::OutOfPlane { .. } => format!("; the run is 2-D because {why}"),
+            PathError::OutOfPlane { .. } | PathError::Missing { .. } => {
+                format!("; the run is {D}-D because {why}")
+            }
             _ => String::new(),
         };
         Failure::usage(format!("{}: {e}{why}", file.display()))

@@ -178,7 +178,7 @@ fn text_output_names_the_directions_fabric_and_both_tensors() {
 #[test]
 fn bins_calibrate_and_state_the_discretisation() {
     let dir = scratch("calibrate-bins");
-    for (dim, rule, volume) in [(3, "lebedev:21", "100"), (2, "circle:32", "50")] {
+    for (dim, rule, volume) in [(3, "lebedev:11", "100"), (2, "circle:32", "50")] {
         let file = network(&dir, &format!("net{dim}"), dim, 300, 2.0);
         let o = calibrate(
             &file,
@@ -402,7 +402,7 @@ fn refusals_exit_two_with_the_fix() {
     let c = card.to_str().expect("utf-8");
     refused(
         &cal(f, "100", "lebedev:13", &["--order", "4", "--out", c]),
-        &["positive weights"],
+        &["weights are positive"],
     );
     assert!(!card.exists());
     // --out onto a file mohr did not write.
@@ -547,4 +547,132 @@ fn contact_normals_replace_the_branch_directions() {
         &mandel(&given, "network_voigt"),
     );
     assert!(rel <= 1e-12, "{rel:e}");
+}
+
+/// The adversarial review's findings, each a regression test: measures that
+/// do not depend on the units at extreme volumes; empty bins refused with or
+/// without `--out`; a user's file beside the card, or one whose first line
+/// only begins like a card's, never replaced; non-positive stiffnesses and
+/// an `--out` that is a directory or in a missing one refused before
+/// computing; a 3-D card on a 2-D path says why the run is 3-D.
+#[test]
+fn the_review_findings_stay_fixed() {
+    let dir = scratch("calibrate-review");
+    let file = network(&dir, "net", 3, 200, 2.0);
+    let f = file.to_str().expect("utf-8");
+    // Extreme volumes: the measures are those of V = 100 (scaled norms).
+    let measures = |v: &str| {
+        let o = mohr(&cal(
+            f,
+            v,
+            "lebedev:9",
+            &["--order", "4", "--format", "json"],
+        ));
+        assert!(o.status.success(), "V = {v}: {}", stderr(&o));
+        let s = json(&o);
+        (
+            s["fabric"]["normal"]["dev_F2_relative"]
+                .as_f64()
+                .expect("a number"),
+            s["relative_difference"].as_f64().expect("a number"),
+        )
+    };
+    let (a, d) = measures("100");
+    for v in ["1e170", "1e-148"] {
+        let (b, e) = measures(v);
+        assert!((a - b).abs() <= 1e-12 * a, "V = {v}: {b} vs {a}");
+        assert!(
+            e > 0.0 && e < 1e-12,
+            "V = {v}: difference {e} (at V = 100: {d})"
+        );
+    }
+    let refused = |args: &[&str], needle: &str| {
+        let o = mohr(args);
+        let e = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {e}");
+        assert!(e.contains(needle), "{args:?}: missing {needle:?} in {e}");
+    };
+    // Empty cells: 200 contacts on the 1202 points of lebedev:59.
+    let card = dir.join("card.toml");
+    let c = card.to_str().expect("utf-8");
+    refused(
+        &cal(f, "100", "lebedev:59", &["--bins"]),
+        "receive no contact",
+    );
+    refused(
+        &cal(f, "100", "lebedev:59", &["--bins", "--out", c]),
+        "receive no contact",
+    );
+    assert!(!card.exists());
+    // A user's file with the old fixed temporary name survives.
+    let theirs = dir.join(".card.toml.tmp");
+    fs::write(&theirs, "my backup\n").expect("write");
+    let o = mohr(&cal(f, "100", "lebedev:9", &["--order", "4", "--out", c]));
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(fs::read_to_string(&theirs).expect("kept"), "my backup\n");
+    // A first line that only begins like a card's is not a card.
+    let notes = dir.join("notes.txt");
+    let text = "# mohr material cards I rejected, do not delete\nimportant\n";
+    fs::write(&notes, text).expect("write");
+    refused(
+        &cal(
+            f,
+            "100",
+            "lebedev:9",
+            &["--order", "4", "--out", notes.to_str().expect("utf-8")],
+        ),
+        "not a material card mohr wrote",
+    );
+    assert_eq!(fs::read_to_string(&notes).expect("kept"), text);
+    // --out a directory, or in a missing one: refused before computing.
+    let d = dir.to_str().expect("utf-8");
+    refused(
+        &cal(f, "100", "lebedev:9", &["--order", "4", "--out", d]),
+        "a directory",
+    );
+    let missing = dir.join("nowhere").join("card.toml");
+    refused(
+        &cal(
+            f,
+            "100",
+            "lebedev:9",
+            &["--order", "4", "--out", missing.to_str().expect("utf-8")],
+        ),
+        "its directory does not exist",
+    );
+    // Non-positive stiffnesses.
+    let negative = dir.join("negative.csv");
+    let csv = fs::read_to_string(&file).expect("network");
+    let mut lines: Vec<String> = csv.lines().map(str::to_string).collect();
+    let row: Vec<&str> = lines[3].split(',').collect();
+    let n = row.len();
+    lines[3] = format!("{},-1.0,{}", row[..n - 2].join(","), row[n - 1]);
+    fs::write(&negative, lines.join("\n") + "\n").expect("write");
+    refused(
+        &cal(
+            negative.to_str().expect("utf-8"),
+            "100",
+            "lebedev:9",
+            &["--bins"],
+        ),
+        "contact 3 (data row 3) has k_N = -1",
+    );
+    // A 3-D card on a 2-D path.
+    let path = card_path(
+        &dir,
+        "planar",
+        "",
+        "",
+        "steps = 2\nstrain = { \"11\" = 1e-6, \"22\" = 0.0, \"12\" = 0.0 }",
+    );
+    let out = dir.join("runs");
+    refused(
+        &[
+            "drive",
+            path.to_str().expect("utf-8"),
+            "--out",
+            out.to_str().expect("utf-8"),
+        ],
+        "the run is 3-D because the card",
+    );
 }

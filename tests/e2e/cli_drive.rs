@@ -474,7 +474,7 @@ fn sigterm_keeps_the_steps_done_and_leaves_no_temporary() {
         .spawn()
         .expect("mohr starts");
     // Wait until steps are being written (the temporary has grown).
-    let tmp = out.join(".shear.history.csv.tmp");
+    let tmp = out.join(format!(".shear.history.csv.mohr-{}.tmp", child.id()));
     let start = Instant::now();
     while fs::metadata(&tmp).map_or(0, |m| m.len()) < 100_000 {
         assert!(start.elapsed() < Duration::from_secs(60), "no progress");
