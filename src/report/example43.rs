@@ -20,7 +20,7 @@ use std::fmt::Write as _;
 const ROUNDING: f64 = 1e-12;
 
 /// Half-width of the band around the loading plane shown in the polar plots, degrees.
-const BAND: f64 = 6.0;
+pub(super) const BAND: f64 = 6.0;
 
 /// Tensor component `a` (Mandel order 11, 22, 33, 23, 13, 12) of the strain
 /// or stress of every step, from the origin.
@@ -105,7 +105,7 @@ fn curves(ex: &Example43) -> Result<Vec<Figure>, ReportError> {
     ])
 }
 
-fn slug(p: Problem) -> &'static str {
+pub(super) fn slug(p: Problem) -> &'static str {
     match p {
         Problem::UniaxialCompression => "uniaxial",
         Problem::SimpleShear => "shear",

@@ -9,6 +9,7 @@ use std::fs;
 use std::path::Path;
 use thiserror::Error;
 
+pub mod anisotropic;
 mod elastic;
 mod example43;
 mod fabric;
@@ -201,5 +202,6 @@ pub fn build() -> Result<Report, ReportError> {
     elastic::add(&mut report)?;
     example43::add(&mut report)?;
     verification::add(&mut report)?;
+    anisotropic::add(&mut report)?;
     Ok(report)
 }

@@ -1,6 +1,7 @@
 //! End-to-end tests of the `mohr` binary and its report, one test binary with a
 //! module per subcommand (and `common`, the helper that runs the binary).
 
+mod anisotropic;
 mod cli;
 mod cli_drive;
 mod cli_drive_2d;
