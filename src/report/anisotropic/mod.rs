@@ -61,6 +61,7 @@ const FIXTURES: &[Fixture] = &[
     fixture!("spheres-iso"),
     fixture!("spheres-tri"),
     fixture!("discs-iso"),
+    fixture!("discs-tri"),
 ];
 
 /// The anisotropic 3-D packing on which the §4.3 example is repeated.
@@ -112,7 +113,7 @@ fn read(f: &Fixture) -> Result<Packing, ReportError> {
     })
 }
 
-/// All packings of the section: `spheres-iso`, `spheres-tri`, `discs-iso` (the fixtures compiled in).
+/// All packings of the section: `spheres-iso`, `spheres-tri`, `discs-iso`, `discs-tri` (the fixtures compiled in).
 ///
 /// # Errors
 /// [`ReportError::Section`] for a fixture that does not parse.
