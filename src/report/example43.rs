@@ -24,7 +24,7 @@ pub(super) const BAND: f64 = 6.0;
 
 /// Tensor component `a` (Mandel order 11, 22, 33, 23, 13, 12) of the strain
 /// or stress of every step, from the origin.
-fn curve(case: &Case, x: (bool, usize, f64), y: (bool, usize)) -> Vec<(f64, f64)> {
+pub(super) fn curve(case: &Case, x: (bool, usize, f64), y: (bool, usize)) -> Vec<(f64, f64)> {
     let pick = |r: &mohr_core::driver::Record<6>, stress: bool, a: usize| {
         from_mandel::<3, 6>(a, if stress { r.stress[a] } else { r.strain[a] })
     };

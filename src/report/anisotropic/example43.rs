@@ -5,16 +5,17 @@
 
 use super::{ANISOTROPIC, Packing, Part, find};
 use crate::report::ReportError;
-use crate::report::example43::{BAND, slug};
-use crate::report::plot::{Series, polar_plot};
+use crate::report::example43::{BAND, curve, slug};
+use crate::report::plot::{Axes, Series, line_plot, polar_plot};
+use mohr_core::NormalTangential;
 use mohr_core::dem::DemAssembly;
-use mohr_core::driver::{Distribution, History, Measure, Options, angle_to_axis, drive};
+use mohr_core::driver::{Distribution, Measure, Options, angle_to_axis, drive};
 use mohr_core::microplane::DirectionalModuli;
 use mohr_core::network::{Network, Order, from_expansion};
 use mohr_core::plasticity::Model;
 use mohr_core::tensor::mandel::from_mandel;
 use mohr_quadrature::{Rule, registry};
-use mohr_verify::example43::{FRICTION, LOAD_AXIS, POISSON, Problem, RULE, law};
+use mohr_verify::example43::{Case, FRICTION, LOAD_AXIS, POISSON, Problem, RULE, law};
 use std::fmt::Write as _;
 
 fn fail(e: impl ToString) -> ReportError {
@@ -27,6 +28,8 @@ struct Models {
     anisotropic: Vec<DirectionalModuli<3>>,
     /// The same directions with the weighted means $\bar C_N$, $\bar C_T$.
     isotropic: Vec<DirectionalModuli<3>>,
+    /// The weighted means $\bar C_N$, $\bar C_T$ (the moduli of `isotropic`).
+    mean: NormalTangential,
     /// The axis (0, 1, 2) of the largest diagonal entry of $\mathbf F^{(2)}$, moved to $x_1$.
     axis: usize,
 }
@@ -65,32 +68,69 @@ fn models(p: &Packing, rule: &Rule<3>) -> Result<Models, ReportError> {
     Ok(Models {
         anisotropic,
         isotropic,
+        mean: NormalTangential { c_n, c_t },
         axis,
     })
 }
 
-/// One run: the history and the final distribution.
-struct Run {
-    history: History<3, 6>,
-    distribution: Distribution<3>,
-}
-
+/// One run of `problem` on the directions `moduli` (a [`Case`] of the §4.3
+/// example, its `moduli` the mean ones $\bar C_N$, $\bar C_T$ of both models).
 fn run(
     moduli: &[DirectionalModuli<3>],
+    mean: NormalTangential,
     problem: Problem,
     rule: &Rule<3>,
-) -> Result<Run, ReportError> {
+) -> Result<Case, ReportError> {
     let (_, law) = law(POISSON[0]).map_err(fail)?;
     let model = Model::microplane_directional(moduli.iter().copied(), law).map_err(fail)?;
     let history = drive(&model, &problem.path(), &Options::default(), None).map_err(fail)?;
     let distribution = Distribution::new(&history, rule).map_err(fail)?;
-    Ok(Run {
+    Ok(Case {
+        problem,
+        nu: POISSON[0],
+        moduli: mean,
         history,
         distribution,
     })
 }
 
-fn row(body: &mut String, problem: Problem, label: &str, r: &Run) -> Result<(), ReportError> {
+/// The stress–strain curves of both models on `problem`, as in the §4.3 section.
+fn curves(problem: Problem, iso: &Case, aniso: &Case) -> Result<String, String> {
+    let runs = [("isotropic", iso), ("calibrated", aniso)];
+    let (series, axes) = match problem {
+        Problem::UniaxialCompression => (
+            runs.iter()
+                .map(|(label, c)| Series {
+                    label: format!("σ11, {label}"),
+                    points: curve(c, (false, 0, 1.0), (true, 0)),
+                })
+                .collect::<Vec<_>>(),
+            ("axial strain ε11", "axial stress σ11"),
+        ),
+        Problem::SimpleShear => (
+            runs.iter()
+                .flat_map(|(label, c)| {
+                    [(5, "σ12"), (0, "σ11")].map(|(a, name)| Series {
+                        label: format!("{name}, {label}"),
+                        points: curve(c, (false, 5, 2.0), (true, a)),
+                    })
+                })
+                .collect(),
+            ("shear strain 2ε12", "stress"),
+        ),
+    };
+    line_plot(
+        &Axes {
+            title: format!("{}: isotropic vs calibrated", problem.name()),
+            x_label: axes.0.into(),
+            y_label: axes.1.into(),
+            log: false,
+        },
+        &series,
+    )
+}
+
+fn row(body: &mut String, problem: Problem, label: &str, r: &Case) -> Result<(), ReportError> {
     let last = r
         .history
         .records
@@ -164,8 +204,7 @@ pub(super) fn add(packings: &[Packing], part: &mut Part) -> Result<(), ReportErr
             let r = d.c_t / d.c_n;
             (lo.min(r), hi.max(r))
         });
-    let mean = m.isotropic.first().map_or(f64::NAN, |d| d.c_n);
-    let mean_t = m.isotropic.first().map_or(f64::NAN, |d| d.c_t);
+    let (mean, mean_t) = (m.mean.c_n, m.mean.c_t);
     part.subsection("The §4.3 example on the anisotropic packing");
     let _ = write!(
         part.body,
@@ -190,8 +229,13 @@ pub(super) fn add(packings: &[Packing], part: &mut Part) -> Result<(), ReportErr
     let mut figures = Vec::new();
     let mut changes = String::new();
     for problem in Problem::ALL {
-        let iso = run(&m.isotropic, problem, rule)?;
-        let aniso = run(&m.anisotropic, problem, rule)?;
+        let iso = run(&m.isotropic, m.mean, problem, rule)?;
+        let aniso = run(&m.anisotropic, m.mean, problem, rule)?;
+        figures.push((
+            format!("aniso43-{}-curves.svg", slug(problem)),
+            format!("{} curves, {}", problem.name(), p.stem),
+            curves(problem, &iso, &aniso),
+        ));
         row(&mut part.body, problem, "isotropic", &iso)?;
         row(&mut part.body, problem, "calibrated", &aniso)?;
         for measure in [Measure::Sliding, Measure::Opening] {
