@@ -8,13 +8,15 @@
 //! gives the same section from any working directory.
 //!
 //! The section is a list of subsections, each one call `add(&packings, &mut part)`
-//! in [`section`]; a further study (the plastic convergence of issue 11 §4) is
-//! one more such call, at the place marked there.
+//! in [`section`]: the packings, the contact distribution, the equivalence
+//! with eq. 16, the plastic response against every contact (issue 11 §4, from
+//! `mohr_verify::plastic`) and the §4.3 example on the anisotropic packing.
 
 mod distribution;
 pub mod equivalence;
 mod example43;
 mod packings;
+mod plastic;
 
 use super::{Figure, ReportError, Section};
 use mohr_core::dem::{self, CellVectors, DemData, Source, Volume};
@@ -171,8 +173,7 @@ pub fn section() -> Result<(Section, Vec<Figure>), ReportError> {
     packings::add(&packings, &mut part)?;
     distribution::add(&packings, &mut part)?;
     equivalence::add(&packings, &mut part)?;
-    // The plastic-convergence table (issue 11 §4, from mohr-verify) is one more
-    // subsection, added here with its own `add(&packings, &mut part)?` call.
+    plastic::add(&packings, &mut part)?;
     example43::add(&packings, &mut part)?;
     Ok((
         Section {
