@@ -711,6 +711,35 @@ fn run_card(args: &Args, text: &str) -> Result<(), Failure> {
     }
 }
 
+/// Refuses a card whose elastic tensor (eq. 47 with its moduli) is singular:
+/// directions that do not span every strain (a single direction, all the
+/// same, all in a plane) leave some strain without stiffness, and a stress
+/// prescribed on it can never be met. Singular: a pivot of the Cholesky
+/// elimination of the tensor scaled by its largest diagonal entry at most
+/// $10^{-12}$ (positive moduli give a positive semi-definite tensor, exact up
+/// to rounding of $\sim 10^{-16}$ relative).
+fn spans<const D: usize, const M: usize>(
+    file: &Path,
+    label: &str,
+    moduli: &[DirectionalModuli<D>],
+) -> Result<(), Failure>
+where
+    Dim<D>: MandelDim<M>,
+{
+    let c = mohr_core::network::model_voigt::<D, M>(moduli);
+    let scale = (0..M).map(|i| c[(i, i)]).fold(0.0_f64, f64::max);
+    let a: [[f64; M]; M] = std::array::from_fn(|i| std::array::from_fn(|j| c[(i, j)] / scale));
+    if scale > 0.0 && !super::semidefinite_singular(a, 1e-12) {
+        return Ok(());
+    }
+    Err(Failure::usage(format!(
+        "{}: the {label} has a singular elastic tensor (eq. 47): its {} direction{} do not span every strain; calibrate it on a rule (`mohr calibrate --rule …`) rather than on hand-picked directions",
+        file.display(),
+        moduli.len(),
+        if moduli.len() == 1 { "" } else { "s" }
+    )))
+}
+
 /// [`run_card`] in $D$ dimensions (the card's `dim`).
 fn run_on_card<const D: usize, const M: usize>(
     args: &Args,
@@ -724,6 +753,7 @@ where
     Dim<D>: MandelDim<M>,
 {
     let moduli = card.moduli::<D>().unwrap_or_default();
+    spans::<D, M>(&args.path, label, &moduli)?;
     let law = card_law(&args.path, m, &moduli)?;
     let elastic = Elastic::Card {
         law,

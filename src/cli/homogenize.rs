@@ -76,21 +76,10 @@ pub(super) fn finite<'a>(
 /// elimination at most $10^{-12}$ (its eigenvalues are at least $1/D$ on
 /// average, so a zero pivot means a direction no contact normal reaches).
 fn singular<const D: usize>(fabric: &Tensor2<D>) -> bool {
-    let mut a: [[f64; D]; D] = std::array::from_fn(|i| std::array::from_fn(|j| fabric[(i, j)]));
-    for k in 0..D {
-        let pivot = a[k][k];
-        if pivot <= 1e-12 {
-            return true;
-        }
-        let row = a[k];
-        for r in a.iter_mut().skip(k + 1) {
-            let f = r[k] / pivot;
-            for (x, y) in r.iter_mut().zip(row).skip(k) {
-                *x -= f * y;
-            }
-        }
-    }
-    false
+    super::semidefinite_singular::<D>(
+        std::array::from_fn(|i| std::array::from_fn(|j| fabric[(i, j)])),
+        1e-12,
+    )
 }
 
 /// Everything `homogenize` reports, as JSON (the text form is rendered from it).

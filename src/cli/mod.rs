@@ -146,6 +146,26 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
     }
 }
 
+/// Whether the symmetric positive semi-definite matrix `a` is singular to
+/// `tolerance`: a pivot of its Cholesky (Gauss, symmetric) elimination is at
+/// most `tolerance` (scale `a` first for a relative test).
+pub(crate) fn semidefinite_singular<const N: usize>(mut a: [[f64; N]; N], tolerance: f64) -> bool {
+    for k in 0..N {
+        let pivot = a[k][k];
+        if pivot <= tolerance {
+            return true;
+        }
+        let row = a[k];
+        for r in a.iter_mut().skip(k + 1) {
+            let f = r[k] / pivot;
+            for (x, y) in r.iter_mut().zip(row).skip(k) {
+                *x -= f * y;
+            }
+        }
+    }
+    false
+}
+
 /// Prints `text` to stdout. A closed pipe (`mohr … | head`) is not an error:
 /// the reader has what it wanted.
 ///

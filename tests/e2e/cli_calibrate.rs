@@ -554,7 +554,8 @@ fn contact_normals_replace_the_branch_directions() {
 /// without `--out`; a user's file beside the card, or one whose first line
 /// only begins like a card's, never replaced; non-positive stiffnesses and
 /// an `--out` that is a directory or in a missing one refused before
-/// computing; a 3-D card on a 2-D path says why the run is 3-D.
+/// computing; a 3-D card on a 2-D path says why the run is 3-D; a card of
+/// directions that do not span every strain is refused.
 #[test]
 fn the_review_findings_stay_fixed() {
     let dir = scratch("calibrate-review");
@@ -675,4 +676,28 @@ fn the_review_findings_stay_fixed() {
         ],
         "the run is 3-D because the card",
     );
+    // A card of one direction: its elastic tensor is singular (no stiffness
+    // in 22 or 12), refused before the run instead of failing to converge.
+    fs::write(
+        &card,
+        "dim = 2\n[[direction]]\nn = [1.0, 0.0]\nw = 1.0\nc_n = 1.0\nc_t = 0.4\n",
+    )
+    .expect("write");
+    let single = card_path(
+        &dir,
+        "single",
+        "",
+        "",
+        "steps = 2\nstrain = { \"11\" = 1e-6 }\nstress = { \"22\" = 0.0, \"12\" = 0.0 }",
+    );
+    refused(
+        &[
+            "drive",
+            single.to_str().expect("utf-8"),
+            "--out",
+            out.to_str().expect("utf-8"),
+        ],
+        "singular elastic tensor",
+    );
+    assert!(!out.join("single.history.csv").exists());
 }
