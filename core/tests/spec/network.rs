@@ -15,9 +15,7 @@
 //! times the network's anisotropy (of order 0.1–1 here).
 
 use mohr_core::Vector;
-use mohr_core::granular::{
-    Assembly, Contact, ContactStiffness, MonteCarlo, Radii, RandomIsotropic,
-};
+use mohr_core::granular::{Assembly, Contact, MonteCarlo};
 use mohr_core::network::calibration::{from_bins, from_expansion, model_voigt, required_degree};
 use mohr_core::network::expansion::coefficient;
 use mohr_core::network::symmetric::{SymmetricTensor, multi_indices};
@@ -67,39 +65,13 @@ impl Certified<3> for Dim<3> {
     }
 }
 
-/// A random anisotropic network: uniform directions mapped by a fixed
-/// non-symmetric matrix A (A_ii = 1 − 0.1 i, A_i,i+1 = 0.15), so that the
-/// directions follow an angular central Gaussian law and the lengths vary;
-/// stiffnesses k_N ∈ [0.5, 1.5], k_T ∈ [0.2, 0.6] from a seeded ChaCha8 stream.
+/// The seeded anisotropic network of the plastic comparison
+/// ([`mohr_verify::plastic::anisotropic_network`]): one generator for both.
 fn anisotropic<const D: usize>(contacts: usize, seed: u64) -> Assembly<D>
 where
     Dim<D>: MonteCarlo<D>,
 {
-    let spec = RandomIsotropic {
-        contacts,
-        radii: Radii::Uniform { min: 0.5, max: 1.0 },
-        stiffness: ContactStiffness { k_n: 1.0, k_t: 0.4 },
-        volume: contacts as f64,
-        seed,
-    };
-    let base = spec.generate::<D>().expect("valid spec");
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let a = nalgebra::SMatrix::<f64, D, D>::from_fn(|i, j| match j as isize - i as isize {
-        0 => 1.0 - 0.1 * i as f64,
-        1 => 0.15,
-        _ => 0.0,
-    });
-    let contacts = base
-        .contacts()
-        .iter()
-        .map(|c| {
-            let (k_n, k_t) = (rng.random_range(0.5..1.5), rng.random_range(0.2..0.6));
-            Contact::new(a * c.branch())
-                .and_then(|c| c.with_stiffness(k_n, k_t))
-                .expect("valid contact")
-        })
-        .collect();
-    Assembly::new(contacts, base.volume()).expect("valid assembly")
+    mohr_verify::plastic::anisotropic_network::<D>(contacts, seed).expect("valid network")
 }
 
 fn random_tensor<const D: usize>(order: usize, rng: &mut ChaCha8Rng) -> SymmetricTensor<D> {
