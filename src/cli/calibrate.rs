@@ -44,8 +44,7 @@ use mohr_core::microplane::DirectionalModuli;
 use mohr_core::network::fabric::mandel4;
 use mohr_core::network::{
     DirectionSource, Expansion, Moments, Network, Order, SymmetricTensor, from_bins,
-    from_expansion, model_voigt, required_degree,
-    symmetric::{multi_indices, multinomial},
+    from_expansion, model_voigt, relative_difference, required_degree,
 };
 use mohr_core::tensor::mandel::{self, Dim, MandelDim};
 use mohr_quadrature::{Rule, registry};
@@ -148,42 +147,6 @@ fn square<const D: usize>(t: Option<&SymmetricTensor<D>>) -> Value {
 }
 
 /// The fabric of one weighting: $\mathbf F^{(2)}$, $\mathbf F^{(4)}$ (Mandel),
-/// $\lVert\mathbf A - \mathbf B\rVert/\lVert\mathbf B\rVert$ (Frobenius) of
-/// component lists, both scaled by the largest magnitude of `b` first, so
-/// that neither the squares overflow nor underflow (the measure does not
-/// depend on the units); 0 when `b` is zero.
-/// Each squared difference is weighted by `weight(i)` (the multiplicity of a
-/// distinct component of a symmetric tensor, 1 for a Mandel matrix).
-fn relative(a: impl IntoIterator<Item = f64>, b: &[f64], weight: impl Fn(usize) -> f64) -> f64 {
-    let s = b.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-    if s == 0.0 {
-        return 0.0;
-    }
-    let (num, den) = a
-        .into_iter()
-        .zip(b)
-        .enumerate()
-        .fold((0.0, 0.0), |(n, d), (i, (x, y))| {
-            let (x, y, w) = (x / s, y / s, weight(i));
-            (n + w * (x - y) * (x - y), d + w * y * y)
-        });
-    (num / den).sqrt()
-}
-
-/// $\lVert\operatorname{dev}\mathbf F\rVert/\lVert\mathbf F\rVert$ by [`relative`]
-/// ($\mathbf F - \operatorname{dev}\mathbf F$ is the isotropic part).
-fn anisotropy<const D: usize>(t: &SymmetricTensor<D>) -> f64 {
-    let dev = t.deviator();
-    let iso = t
-        .components()
-        .iter()
-        .zip(dev.components())
-        .map(|(x, d)| x - d);
-    // ‖dev F‖ = ‖F − iso F‖, each distinct component counted with its multiplicity.
-    let alphas = multi_indices::<D>(t.order());
-    relative(iso, t.components(), |i| multinomial(&alphas[i]))
-}
-
 /// $D_0$, $\mathbf D_{(2)}$, $\mathbf D_{(4)}$ and the anisotropy measures.
 fn weighting<const D: usize, const M: usize>(m: &Moments<D>) -> Result<Value, Failure>
 where
@@ -195,7 +158,7 @@ where
         m.moment(2).cloned().unwrap_or_else(|| zero(2)),
         m.moment(4).cloned().unwrap_or_else(|| zero(4)),
     );
-    let (r2, r4) = (anisotropy(&f2), anisotropy(&f4));
+    let (r2, r4) = (f2.relative_deviator(), f4.relative_deviator());
     let d2 = e.tensor(2).cloned().unwrap_or_else(|| zero(2));
     let d4 = e.tensor(4).cloned().unwrap_or_else(|| zero(4));
     let all = [&f2, &f4, &d2, &d4];
@@ -301,7 +264,7 @@ where
         moduli_columns,
         model.iter(),
     )?;
-    let difference = relative(model.iter().copied(), network_voigt.as_slice(), |_| 1.0);
+    let difference = relative_difference(&model, &network_voigt);
     finite(
         "the relative difference of the Voigt tensors",
         moduli_columns,
@@ -329,8 +292,8 @@ where
             if k == Order::Two {
                 warnings.push(format!(
                     "order 2 reproduces eq. 16 only if dev F4 of the |l|²kn and |l|²kt weightings vanish (here {:.3e} and {:.3e} relative): the difference includes the truncation of the order-4 moments; --order 4 is exact",
-                    fabric.normal.moment(4).map_or(0.0, anisotropy),
-                    fabric.tangential.moment(4).map_or(0.0, anisotropy),
+                    fabric.normal.moment(4).map_or(0.0, SymmetricTensor::relative_deviator),
+                    fabric.tangential.moment(4).map_or(0.0, SymmetricTensor::relative_deviator),
                 ));
             }
             json!({ "kind": "expansion", "order": k.degree() })

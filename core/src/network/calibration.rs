@@ -119,6 +119,22 @@ pub fn from_bins<const D: usize>(
         .collect()
 }
 
+/// The relative difference $\lVert\mathcal C_{mp} - \mathcal C\rVert/\lVert\mathcal C\rVert$
+/// (Frobenius, Mandel form) of a calibrated model's tensor `model` from the
+/// network's `network` (eq. 16), both divided by the largest magnitude of
+/// `network` first so that the squares neither overflow nor underflow (the
+/// measure does not depend on the units); 0 when `network` is zero.
+pub fn relative_difference<const M: usize>(
+    model: &MandelMatrix<M>,
+    network: &MandelMatrix<M>,
+) -> f64 {
+    let s = network.amax();
+    if s == 0.0 || !s.is_finite() {
+        return if s == 0.0 { 0.0 } else { f64::NAN };
+    }
+    (model / s - network / s).norm() / (network / s).norm()
+}
+
 /// The model's Voigt tensor (eq. 47 with direction-dependent moduli) in Mandel form,
 /// $\mathcal C = D\sum_dw_d\,[C_N(\mathbf n_d)\,\mathbf N_d\otimes\mathbf N_d + C_T(\mathbf n_d)\,\mathbf T_d^T\cdot\mathbf T_d]$.
 pub fn model_voigt<const D: usize, const M: usize>(

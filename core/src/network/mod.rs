@@ -45,7 +45,9 @@ pub mod statistics;
 pub mod symmetric;
 
 pub use binning::{Bin, Binning};
-pub use calibration::{from_bins, from_expansion, model_voigt, required_degree};
+pub use calibration::{
+    from_bins, from_expansion, model_voigt, relative_difference, required_degree,
+};
 pub use error::{NetworkError, Weighting};
 pub use expansion::{Expansion, Order};
 pub use fabric::{DirectionSource, Moments, Network, NetworkFabric};

@@ -124,9 +124,31 @@ impl<const D: usize> SymmetricTensor<D> {
         })
     }
 
-    /// The Frobenius norm $\sqrt{\mathbf A::\mathbf A}$.
+    /// The Frobenius norm $\sqrt{\mathbf A::\mathbf A}$, summed on the
+    /// components divided by the largest magnitude (so that the squares
+    /// neither overflow nor underflow: the norm of a finite tensor is finite
+    /// and zero only for the zero tensor).
     pub fn norm(&self) -> f64 {
-        self.dot(self).unwrap_or(0.0).sqrt()
+        let s = self.components.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        if s == 0.0 || !s.is_finite() {
+            return s;
+        }
+        self.scaled(1.0 / s)
+            .dot(&self.scaled(1.0 / s))
+            .unwrap_or(0.0)
+            .sqrt()
+            * s
+    }
+
+    /// The relative size of the deviator, $\lVert\operatorname{dev}\mathbf A\rVert/\lVert\mathbf A\rVert$
+    /// (0 for the zero tensor): the anisotropy measure of a fabric tensor.
+    pub fn relative_deviator(&self) -> f64 {
+        let n = self.norm();
+        if n == 0.0 {
+            0.0
+        } else {
+            self.deviator().norm() / n
+        }
     }
 
     /// $s\,\mathbf A$.

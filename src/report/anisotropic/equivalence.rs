@@ -6,7 +6,8 @@ use crate::report::ReportError;
 use mohr_core::dem::DemAssembly;
 use mohr_core::granular::Assembly;
 use mohr_core::network::{
-    Network, NetworkError, Order, from_bins, from_expansion, model_voigt, required_degree,
+    Network, NetworkError, Order, from_bins, from_expansion, model_voigt, relative_difference,
+    required_degree,
 };
 use mohr_core::{Dim, MandelDim};
 use mohr_quadrature::{Rule, registry};
@@ -92,7 +93,7 @@ where
         .voigt_tensor::<M>()
         .ok_or_else(|| fail(format!("{fixture}: a contact without stiffness")))?;
     let relative = |moduli: Result<_, NetworkError>| {
-        moduli.map(|m: Vec<_>| (model_voigt::<D, M>(&m) - voigt).norm() / voigt.norm())
+        moduli.map(|m: Vec<_>| relative_difference(&model_voigt::<D, M>(&m), &voigt))
     };
     let mut rows = Vec::new();
     for rule in rules {

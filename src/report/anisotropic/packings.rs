@@ -7,7 +7,7 @@ use crate::report::plot::{Axes, Series, line_plot};
 use mohr_core::Tensor2;
 use mohr_core::dem::DemAssembly;
 use mohr_core::granular::Assembly;
-use mohr_core::network::{Network, NetworkFabric};
+use mohr_core::network::{Network, NetworkFabric, SymmetricTensor};
 use std::fmt::Write as _;
 
 /// Bins of the radius histogram.
@@ -29,7 +29,7 @@ fn relative_deviator<const D: usize>(fabric: &NetworkFabric<D>, k: usize) -> f64
     fabric
         .count
         .moment(k)
-        .map_or(f64::NAN, |t| t.deviator().norm() / t.norm())
+        .map_or(f64::NAN, SymmetricTensor::relative_deviator)
 }
 
 /// $\mathbf F^{(2)}$ of the contact count as a matrix.
