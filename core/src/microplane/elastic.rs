@@ -59,10 +59,20 @@ pub fn homogenize_directional<const D: usize, const M: usize>(
 where
     Dim<D>: MandelDim<M>,
 {
+    homogenize_each(rule.into_iter().map(|(n, w)| (n, w, moduli(&n))))
+}
+
+/// [`homogenize_directional`] on `(n_c, w_c, moduli_c)` triples, e.g. the
+/// directions of a calibrated model (eq. 47 with direction-dependent moduli).
+pub fn homogenize_each<const D: usize, const M: usize>(
+    points: impl IntoIterator<Item = (Vector<D>, f64, NormalTangential)>,
+) -> MandelMatrix<M>
+where
+    Dim<D>: MandelDim<M>,
+{
     let mut c = MandelMatrix::<M>::zeros();
-    for (n, w) in rule {
+    for (n, w, m) in points {
         let p = Projections::<D, M>::new(&n);
-        let m = moduli(&n);
         c += (p.normal_normal() * m.c_n + p.tangential_tangential() * m.c_t) * w;
     }
     c * D as f64

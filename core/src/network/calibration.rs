@@ -35,8 +35,10 @@ use super::binning::Binning;
 use super::error::{NetworkError, Weighting};
 use super::expansion::{Expansion, Order};
 use super::fabric::NetworkFabric;
+use crate::elasticity::NormalTangential;
 use crate::microplane::DirectionalModuli;
-use crate::tensor::mandel::{Dim, MandelDim, MandelMatrix, Projections};
+use crate::microplane::elastic::homogenize_each;
+use crate::tensor::mandel::{Dim, MandelDim, MandelMatrix};
 use crate::tensor::tensor2::Vector;
 use mohr_quadrature::Rule;
 
@@ -143,10 +145,14 @@ pub fn model_voigt<const D: usize, const M: usize>(
 where
     Dim<D>: MandelDim<M>,
 {
-    let mut c = MandelMatrix::<M>::zeros();
-    for m in moduli {
-        let p = Projections::<D, M>::new(&Vector::<D>::from(m.normal));
-        c += (p.normal_normal() * m.c_n + p.tangential_tangential() * m.c_t) * m.weight;
-    }
-    c * D as f64
+    homogenize_each(moduli.iter().map(|m| {
+        (
+            Vector::<D>::from(m.normal),
+            m.weight,
+            NormalTangential {
+                c_n: m.c_n,
+                c_t: m.c_t,
+            },
+        )
+    }))
 }
