@@ -133,11 +133,12 @@ impl<const D: usize> SymmetricTensor<D> {
         if s == 0.0 || !s.is_finite() {
             return s;
         }
-        self.scaled(1.0 / s)
-            .dot(&self.scaled(1.0 / s))
-            .unwrap_or(0.0)
-            .sqrt()
-            * s
+        let sum: f64 = multi_indices::<D>(self.order)
+            .iter()
+            .zip(&self.components)
+            .map(|(a, &x)| multinomial(a) * (x / s) * (x / s))
+            .sum();
+        sum.sqrt() * s
     }
 
     /// The relative size of the deviator, $\lVert\operatorname{dev}\mathbf A\rVert/\lVert\mathbf A\rVert$

@@ -662,3 +662,43 @@ fn the_directional_model_has_the_calibrated_tensor() {
     model_tangent_is_model_voigt::<3, 6>(&sphere("lebedev:9").expect("rule"));
     model_tangent_is_model_voigt::<2, 3>(&circle("circle:16").expect("rule"));
 }
+
+/// The Frobenius norm counts every entry of the full tensor (a symmetric
+/// tensor of order 2 in 3-D with all six distinct components x has nine
+/// entries x: norm 3|x|) and neither overflows nor underflows; the relative
+/// deviator of δ (isotropic) is zero at any scale, that of e₁⊗e₁ is
+/// ‖e₁⊗e₁ − δ/3‖/1 = √(2/3).
+#[test]
+fn the_norm_counts_every_entry_and_survives_any_scale() {
+    for x in [1.0, 1e200, -1e-200, 1e-310] {
+        let t = SymmetricTensor::<3>::from_components(2, vec![x; 6]).expect("six components");
+        let n = t.norm();
+        assert!(
+            (n - 3.0 * x.abs()).abs() <= 4.0 * f64::EPSILON * 3.0 * x.abs(),
+            "{x}: {n}"
+        );
+    }
+    let alphas = multi_indices::<3>(2);
+    let delta = |s: f64| {
+        SymmetricTensor::<3>::from_components(
+            2,
+            alphas
+                .iter()
+                .map(|a| if a.contains(&2) { s } else { 0.0 })
+                .collect(),
+        )
+        .expect("six components")
+    };
+    for s in [1.0, 1e250, 1e-250] {
+        assert!(delta(s).relative_deviator() <= 1e-15, "{s}");
+    }
+    let e1 = SymmetricTensor::<3>::from_components(
+        2,
+        alphas
+            .iter()
+            .map(|a| if a[0] == 2 { 1e-300 } else { 0.0 })
+            .collect(),
+    )
+    .expect("six components");
+    assert!((e1.relative_deviator() - (2.0f64 / 3.0).sqrt()).abs() <= 1e-15);
+}
