@@ -43,8 +43,8 @@ use mohr_core::granular::Assembly;
 use mohr_core::microplane::DirectionalModuli;
 use mohr_core::network::fabric::mandel4;
 use mohr_core::network::{
-    DirectionSource, Expansion, Moments, Network, Order, SymmetricTensor, from_bins,
-    from_expansion, model_voigt, relative_difference, required_degree,
+    Calibration, DirectionSource, Expansion, Moments, Network, Order, SymmetricTensor, model_voigt,
+    relative_difference, required_degree,
 };
 use mohr_core::tensor::mandel::{self, Dim, MandelDim};
 use mohr_quadrature::{Rule, registry};
@@ -216,17 +216,16 @@ where
         "6" => Order::Six,
         _ => Order::Four,
     });
-    let moduli: Vec<DirectionalModuli<D>> = match order {
-        Some(k) => from_expansion(&fabric, k, &rule),
-        None => from_bins(&network.bins(&rule)),
-    }
-    .map_err(|e| {
-        let fix = match order {
-            Some(Order::Six) | None => "--bins",
-            Some(_) => "--order 6 or --bins",
-        };
-        Failure::usage(format!("{}: {e}; here: {fix}", data.file))
-    })?;
+    let moduli: Vec<DirectionalModuli<D>> = order
+        .map_or(Calibration::Bins, Calibration::Expansion)
+        .moduli(&network, &fabric, &rule)
+        .map_err(|e| {
+            let fix = match order {
+                Some(Order::Six) | None => "--bins",
+                Some(_) => "--order 6 or --bins",
+            };
+            Failure::usage(format!("{}: {e}; here: {fix}", data.file))
+        })?;
     let moduli_columns = "the weights |l|²kn/V, |l|²kt/V of the contacts";
     for m in &moduli {
         finite("a calibrated modulus", moduli_columns, &[m.c_n, m.c_t])?;

@@ -4,8 +4,9 @@
 //! rule's degree at least K + 4 — computed here, not read back from the text.
 
 use mohr::core::network::{Order, required_degree};
-use mohr::report::anisotropic::equivalence::{self, Calibration, EXACT};
+use mohr::report::anisotropic::equivalence::{self, EXACT};
 use mohr::report::anisotropic::{self, TITLE};
+use mohr_core::network::Calibration;
 
 #[test]
 fn equivalence_is_exact_where_the_degree_suffices() {

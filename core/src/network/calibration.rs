@@ -42,6 +42,64 @@ use crate::tensor::mandel::{Dim, MandelDim, MandelMatrix};
 use crate::tensor::tensor2::Vector;
 use mohr_quadrature::Rule;
 
+/// How the microplane moduli are obtained from a network: the two
+/// calibrations (a) and (b) of the [module docs](self).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Calibration {
+    /// (a) The deviatoric expansion of this order at the rule's points ([`from_expansion`]).
+    Expansion(Order),
+    /// (b) The Voronoi binning on the rule ([`from_bins`]).
+    Bins,
+}
+
+impl Calibration {
+    /// Every calibration: orders 2, 4, 6 and the binning.
+    pub const ALL: [Self; 4] = [
+        Self::Expansion(Order::Two),
+        Self::Expansion(Order::Four),
+        Self::Expansion(Order::Six),
+        Self::Bins,
+    ];
+
+    /// A short label, e.g. `"order 4"` or `"bins"`.
+    pub fn label(self) -> String {
+        match self {
+            Self::Expansion(order) => format!("order {}", order.degree()),
+            Self::Bins => "bins".to_string(),
+        }
+    }
+
+    /// Whether eq. 16 is reproduced exactly on a rule of certified `degree`:
+    /// $K \ge 4$ and degree $\ge K + 4$ ([`required_degree`]); never for the
+    /// binning, and for $K = 2$ only on networks without a fourth-order
+    /// deviator, which this does not know.
+    pub fn is_exact_on(self, degree: Option<u32>) -> bool {
+        match self {
+            Self::Expansion(order) => {
+                order.degree() >= 4 && degree.is_some_and(|g| g >= required_degree(order))
+            }
+            Self::Bins => false,
+        }
+    }
+
+    /// The moduli of `network` (with its `fabric`, [`super::Network::fabric`])
+    /// at the points of `rule`.
+    ///
+    /// # Errors
+    /// As [`from_expansion`] and [`from_bins`].
+    pub fn moduli<const D: usize>(
+        self,
+        network: &super::Network<'_, D>,
+        fabric: &NetworkFabric<D>,
+        rule: &Rule<D>,
+    ) -> Result<Vec<DirectionalModuli<D>>, NetworkError> {
+        match self {
+            Self::Expansion(order) => from_expansion(fabric, order, rule),
+            Self::Bins => from_bins(&network.bins(rule)),
+        }
+    }
+}
+
 /// The degree a rule must integrate exactly for the order-$K$ calibration to
 /// reproduce eq. 16: $K + 4$ (see the [module docs](self); it also needs $K \ge 4$).
 pub fn required_degree(order: Order) -> u32 {

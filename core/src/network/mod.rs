@@ -46,7 +46,7 @@ pub mod symmetric;
 
 pub use binning::{Bin, Binning};
 pub use calibration::{
-    from_bins, from_expansion, model_voigt, relative_difference, required_degree,
+    Calibration, from_bins, from_expansion, model_voigt, relative_difference, required_degree,
 };
 pub use error::{NetworkError, Weighting};
 pub use expansion::{Expansion, Order};

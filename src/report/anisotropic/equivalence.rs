@@ -6,8 +6,7 @@ use crate::report::ReportError;
 use mohr_core::dem::DemAssembly;
 use mohr_core::granular::Assembly;
 use mohr_core::network::{
-    Network, NetworkError, Order, from_bins, from_expansion, model_voigt, relative_difference,
-    required_degree,
+    Calibration, Network, NetworkError, Order, model_voigt, relative_difference, required_degree,
 };
 use mohr_core::{Dim, MandelDim};
 use mohr_quadrature::{Rule, registry};
@@ -39,15 +38,6 @@ const SPHERE_RULES: &[&str] = &[
     "montecarlo:1000:seed=7",
 ];
 
-/// How the model is calibrated.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Calibration {
-    /// The expansion of this order at the rule's points.
-    Expansion(Order),
-    /// The Voronoi binning on the rule.
-    Bins,
-}
-
 /// One cell of the table.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Row {
@@ -68,10 +58,7 @@ impl Row {
     /// Whether the identity must hold: an expansion of order $K \ge 4$ on a
     /// rule of degree $\ge K + 4$ ([`required_degree`]).
     pub fn exact(&self) -> bool {
-        match (self.calibration, self.degree) {
-            (Calibration::Expansion(o), Some(d)) => o != Order::Two && d >= required_degree(o),
-            _ => false,
-        }
+        self.calibration.is_exact_on(self.degree)
     }
 }
 
@@ -97,15 +84,8 @@ where
     };
     let mut rows = Vec::new();
     for rule in rules {
-        let calibrations = Order::ALL
-            .iter()
-            .map(|&o| Calibration::Expansion(o))
-            .chain([Calibration::Bins]);
-        for calibration in calibrations {
-            let moduli = match calibration {
-                Calibration::Expansion(o) => from_expansion(&fabric, o, rule),
-                Calibration::Bins => from_bins(&network.bins(rule)),
-            };
+        for calibration in Calibration::ALL {
+            let moduli = calibration.moduli(&network, &fabric, rule);
             rows.push(Row {
                 fixture,
                 rule: rule.meta().name.clone(),

@@ -89,62 +89,13 @@ use cells::Cells;
 use measure::{Weights, condition_number, measure, run};
 use mohr_core::driver::{DriveError, LoadPath};
 use mohr_core::granular::Assembly;
-use mohr_core::microplane::DirectionalModuli;
-use mohr_core::network::{Network, NetworkError, Order, calibration};
+use mohr_core::network::{Network, NetworkError};
 use mohr_core::plasticity::{Flow, GeometryError, Law, LawError, Model};
 use mohr_core::{Dim, MandelDim};
 use mohr_quadrature::Rule;
 use thiserror::Error;
 
-/// How the microplane moduli are obtained from the network.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Calibration {
-    /// The deviatoric expansion of this order at the rule's points.
-    Expansion(Order),
-    /// The Voronoi binning on the rule.
-    Bins,
-}
-
-impl Calibration {
-    /// Every calibration of the issue: orders 2, 4, 6 and the binning.
-    pub const ALL: [Self; 4] = [
-        Self::Expansion(Order::Two),
-        Self::Expansion(Order::Four),
-        Self::Expansion(Order::Six),
-        Self::Bins,
-    ];
-
-    /// A short label, e.g. `"order 4"` or `"bins"`.
-    pub fn label(self) -> String {
-        match self {
-            Self::Expansion(order) => format!("order {}", order.degree()),
-            Self::Bins => "bins".to_string(),
-        }
-    }
-
-    /// Whether eq. 16 is reproduced exactly on a rule of certified `degree`
-    /// ([`calibration::required_degree`]: $K \ge 4$ and degree $\ge K + 4$).
-    pub fn is_exact_on(self, degree: Option<u32>) -> bool {
-        match self {
-            Self::Expansion(order) => {
-                order.degree() >= 4
-                    && degree.is_some_and(|g| g >= calibration::required_degree(order))
-            }
-            Self::Bins => false,
-        }
-    }
-
-    fn moduli<const D: usize>(
-        self,
-        network: &Network<'_, D>,
-        rule: &Rule<D>,
-    ) -> Result<Vec<DirectionalModuli<D>>, NetworkError> {
-        match self {
-            Self::Expansion(order) => calibration::from_expansion(&network.fabric(), order, rule),
-            Self::Bins => calibration::from_bins(&network.bins(rule)),
-        }
-    }
-}
+pub use mohr_core::network::Calibration;
 
 /// Why a comparison could not be made at all (a calibrated model that cannot be
 /// built or driven is a row of the table instead, [`Row::outcome`]).
@@ -321,7 +272,7 @@ where
         for (rule, cells) in rules.iter().zip(&cells) {
             for &calibration in calibrations {
                 let outcome = calibration
-                    .moduli(&network, rule)
+                    .moduli(&network, &network.fabric(), rule)
                     .map_err(|e| e.to_string())
                     .and_then(|moduli| {
                         measure(&d, &weights, cells, &moduli, law, path, condition).map(|mut m| {
