@@ -297,3 +297,32 @@ fn counterexamples_shrink_to_readable_cases() {
     assert!(nonzero <= 3, "{p:?}");
     assert_ne!(r.seed, 0);
 }
+
+/// A case quickcheck drew in CI (its seed is not fixed): a 9-contact fan in
+/// 2-D, associated flow, φ = 10°, Y = 0, H = 1 % of k_T, whose algorithmic
+/// tangent misses central differences by 4.4e-4 at step 3. Kept as the
+/// reproducer of an open defect (see the closing note of issue 11), not yet
+/// fixed: `cargo test -p mohr-verify --test spec -- --ignored
+/// the_fan_case_quickcheck_found`.
+#[test]
+#[ignore = "open defect: FD consistency of an associated, hardening fan case (4.4e-4 > 1e-6)"]
+fn the_fan_case_quickcheck_found() {
+    let r = quickcheck_2d(
+        Member(1),
+        true,
+        LawSpec {
+            flow: Flow::Associated,
+            nu_percent: 0,
+            friction_degrees: 10,
+            yield_tenthousandths: 0,
+            hardening_percent: 1,
+        },
+        PathSpec {
+            pressure: 0,
+            deviator: [0, 28, 0],
+            increment: [66, 62, -73],
+        },
+        RotationSpec { seed: 0 },
+    );
+    assert!(!r.is_failure(), "{r:?}");
+}
