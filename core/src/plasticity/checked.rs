@@ -46,19 +46,49 @@ pub enum UpdateError {
     },
 }
 
-fn all_finite<'a>(v: impl IntoIterator<Item = &'a f64>) -> bool {
-    v.into_iter().all(|x| x.is_finite())
+/// Whether every value is finite, in one branch-free pass that the
+/// compiler vectorizes ([`all_finite_in`] of one slice).
+#[inline]
+pub fn all_finite(values: &[f64]) -> bool {
+    all_finite_in(&[values])
+}
+
+/// Whether every value of every slice of `parts` is finite, in one
+/// branch-free pass that the compiler vectorizes (four lanes, shared by the
+/// slices, one reduction at the end): $0 \cdot x$ is $\pm 0$ for a finite $x$
+/// and NaN for $\pm\infty$ or NaN, and a NaN survives every sum, so the
+/// lanes sum to zero exactly when every value is finite. (An early-exit
+/// `iter().all(f64::is_finite)` per variable cost about 990 instructions for
+/// the state, stress and tangent of one 21-direction step.)
+#[inline(always)]
+pub fn all_finite_in(parts: &[&[f64]]) -> bool {
+    let mut acc = [0.0_f64; 8];
+    let mut tail = 0.0;
+    for part in parts {
+        let (chunks, rest) = part.as_chunks::<8>();
+        for chunk in chunks {
+            for l in 0..8 {
+                acc[l] += 0.0 * chunk[l];
+            }
+        }
+        for x in rest {
+            tail += 0.0 * x;
+        }
+    }
+    acc.iter().sum::<f64>() + tail == 0.0
 }
 
 impl<const D: usize> State<D> {
     /// Whether every internal variable is a finite number (a state reached
     /// by finite steps from [`State::new`] always is).
     pub fn is_finite(&self) -> bool {
-        all_finite(&self.pl_n)
-            && all_finite(self.pl_t.iter().flat_map(|t| t.iter()))
-            && all_finite(&self.gamma)
-            && all_finite(&self.dgamma)
-            && all_finite(&self.opening)
+        all_finite_in(&[
+            &self.pl_n,
+            bytemuck::cast_slice(&self.pl_t),
+            &self.gamma,
+            &self.dgamma,
+            &self.opening,
+        ])
     }
 }
 
@@ -82,7 +112,7 @@ where
     ) -> Result<MandelVector<M>, UpdateError> {
         let max_abs = finite_strain(eps).inspect_err(|_| to.clone_from(from))?;
         let s = self.stress(from, eps, to);
-        refuse(from, to, max_abs, &s).map(|()| s)
+        refuse(from, to, max_abs, &s, &[]).map(|()| s)
     }
 
     /// [`Model::stress_tangent`] for a strain from outside: the same stress
@@ -106,18 +136,9 @@ where
             tangent.fill(f64::NAN);
         })?;
         let s = self.stress_tangent(from, eps, to, tangent);
-        let ok = refuse(from, to, max_abs, &s).and_then(|()| {
-            if all_finite(tangent.iter()) {
-                Ok(())
-            } else {
-                to.clone_from(from);
-                Err(UpdateError::Overflow {
-                    max_abs,
-                    what: "tangent",
-                })
-            }
-        });
-        ok.map(|()| s).inspect_err(|_| tangent.fill(f64::NAN))
+        refuse(from, to, max_abs, &s, tangent.as_slice())
+            .map(|()| s)
+            .inspect_err(|_| tangent.fill(f64::NAN))
     }
 }
 
@@ -133,19 +154,33 @@ fn finite_strain<const M: usize>(eps: &MandelVector<M>) -> Result<f64, UpdateErr
     Ok(max_abs)
 }
 
-/// `Ok` if the stress and the new state are finite; else resets `to` to `from`.
+/// `Ok` if the stress, the new state and the `tangent` entries (none for
+/// the stress alone) are finite, in one pass ([`all_finite_in`]); else
+/// resets `to` to `from` and names the first that is not.
 fn refuse<const D: usize, const M: usize>(
     from: &State<D>,
     to: &mut State<D>,
     max_abs: f64,
     stress: &MandelVector<M>,
+    tangent: &[f64],
 ) -> Result<(), UpdateError> {
-    let what = if !all_finite(stress.iter()) {
+    let state: [&[f64]; 5] = [
+        &to.pl_n,
+        bytemuck::cast_slice(&to.pl_t),
+        &to.gamma,
+        &to.dgamma,
+        &to.opening,
+    ];
+    let [a, b, c, d, e] = state;
+    if all_finite_in(&[stress.as_slice(), a, b, c, d, e, tangent]) {
+        return Ok(());
+    }
+    let what = if !all_finite(stress.as_slice()) {
         "stress"
-    } else if !to.is_finite() {
+    } else if !all_finite_in(&state) {
         "state"
     } else {
-        return Ok(());
+        "tangent"
     };
     to.clone_from(from);
     Err(UpdateError::Overflow { max_abs, what })
@@ -158,6 +193,30 @@ mod tests {
     use crate::tensor::mandel::{MandelMatrix, MandelVector};
     use crate::tensor::tensor2::Vector;
     use mohr_quadrature::registry::{circle_rules, sphere_rules};
+
+    /// Every non-finite value is found, whatever its place (in the lanes or
+    /// the tail of any slice), and every finite one passes: the extremes
+    /// (`f64::MAX`, whose product with 0 is 0; the smallest subnormal; −0)
+    /// included.
+    #[test]
+    fn all_finite_finds_every_non_finite_value() {
+        use super::{all_finite, all_finite_in};
+        let finite = [1.0, -0.0, f64::MAX, -f64::MAX, f64::MIN_POSITIVE, 5e-324, -3.5];
+        for len in 0..=19 {
+            let base: Vec<f64> = (0..len).map(|i| finite[i % finite.len()]).collect();
+            assert!(all_finite(&base), "{len}");
+            assert!(all_finite_in(&[&base, &base[..len / 2], &[]]), "{len}");
+            for at in 0..len {
+                for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                    let mut v = base.clone();
+                    v[at] = bad;
+                    assert!(!all_finite(&v), "{len} {at} {bad}");
+                    assert!(!all_finite_in(&[&base, &v]), "{len} {at} {bad}");
+                    assert!(!all_finite_in(&[&v, &base[..1]]), "{len} {at} {bad}");
+                }
+            }
+        }
+    }
 
     fn law() -> Law {
         Law::coulomb(5.0e4, 2.0e4, 30.0, Flow::NonAssociated).expect("law")

@@ -36,7 +36,7 @@ pub mod state;
 pub mod tangent;
 mod update;
 
-pub use checked::UpdateError;
+pub use checked::{UpdateError, all_finite, all_finite_in};
 pub use kernel::{Branch, LocalTangent, Response};
 pub use kuhn_tucker::KuhnTucker;
 pub use law::{Flow, Law, LawError, compressive};
@@ -50,6 +50,6 @@ pub type Model2 = Model<2, 3>;
 pub type State3 = State<3>;
 /// The state of a [`Model2`].
 pub type State2 = State<2>;
-pub use state::State;
+pub use state::{Committed, State};
 pub use tangent::FactorOrder;
 pub use update::Dispatch;

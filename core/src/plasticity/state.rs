@@ -21,7 +21,71 @@ pub struct State<const D: usize> {
     pub branch: Vec<Branch>,
 }
 
+/// The committed variables a step reads, borrowed: $e^{pl}_N$, $\mathbf e^{pl}_T$
+/// and $\gamma$ of every direction (eqs. 59, 64; the rest of a [`State`] —
+/// $\Delta\gamma$, the opening and the branch — is an output of each step,
+/// never read by the next). For a caller whose state lives in its own arrays
+/// (a NumPy row, a UMAT's `STATEV`): [`Model::stress_from`](super::Model::stress_from)
+/// and [`Model::stress_tangent_from`](super::Model::stress_tangent_from)
+/// read them in place, with the bits [`State::committed`] gives for the
+/// same values.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Committed<'a, const D: usize> {
+    pub(super) pl_n: &'a [f64],
+    /// $D$ floats per direction, direction-major.
+    pub(super) pl_t: &'a [f64],
+    pub(super) gamma: &'a [f64],
+}
+
+impl<'a, const D: usize> Committed<'a, D> {
+    /// The variables of $n$ directions: `pl_n` and `gamma` of $n$ floats,
+    /// `pl_t` of $nD$ (the $D$ components of direction 0, then of direction
+    /// 1, …); `None` if the lengths disagree.
+    pub fn new(pl_n: &'a [f64], pl_t: &'a [f64], gamma: &'a [f64]) -> Option<Self> {
+        (gamma.len() == pl_n.len() && pl_t.len() == D * pl_n.len()).then_some(Self {
+            pl_n,
+            pl_t,
+            gamma,
+        })
+    }
+
+    /// Number of directions.
+    pub fn len(&self) -> usize {
+        self.pl_n.len()
+    }
+
+    /// Whether there are no directions.
+    pub fn is_empty(&self) -> bool {
+        self.pl_n.is_empty()
+    }
+
+    /// $e^{pl}_N$ of every direction.
+    pub fn pl_n(&self) -> &'a [f64] {
+        self.pl_n
+    }
+
+    /// $\mathbf e^{pl}_T$ of every direction: $D$ floats each, direction-major.
+    pub fn pl_t(&self) -> &'a [f64] {
+        self.pl_t
+    }
+
+    /// $\gamma$ of every direction.
+    pub fn gamma(&self) -> &'a [f64] {
+        self.gamma
+    }
+}
+
 impl<const D: usize> State<D> {
+    /// The variables of this state that the next step reads, borrowed
+    /// ([`Committed`]).
+    pub fn committed(&self) -> Committed<'_, D> {
+        Committed {
+            pl_n: &self.pl_n,
+            pl_t: bytemuck::cast_slice(&self.pl_t),
+            gamma: &self.gamma,
+        }
+    }
+
     /// The virgin state of `n` directions.
     pub fn new(n: usize) -> Self {
         Self {
@@ -88,6 +152,25 @@ mod tests {
         s.opening = vec![0.0, 2e-7, 0.0, 0.0];
         assert!(!s.is_open(0) && s.is_open(1) && !s.is_open(2) && !s.is_open(3));
         assert_eq!(s.fractions(), (0.25, 0.25));
+    }
+
+    /// The borrowed committed variables need $n$, $nD$ and $n$ values, and
+    /// a state's own are those.
+    #[test]
+    fn committed_lengths_must_agree() {
+        use super::Committed;
+        let (a, b, c) = ([0.0; 4], [0.0; 12], [0.0; 3]);
+        assert!(Committed::<3>::new(&a, &b, &a).is_some_and(|x| x.len() == 4));
+        assert!(Committed::<3>::new(&a, &b, &c).is_none(), "gamma of 3, not 4");
+        assert!(Committed::<3>::new(&a, &b[..11], &a).is_none(), "pl_t of 11, not 12");
+        assert!(Committed::<2>::new(&a, &b, &a).is_none(), "pl_t of 12, not 8");
+        assert!(Committed::<2>::new(&[], &[], &[]).is_some_and(|x| x.is_empty()));
+        let mut s = State::<3>::new(2);
+        s.pl_t[1][2] = 5.0;
+        s.gamma[0] = 1.5;
+        let k = s.committed();
+        assert_eq!(k.pl_t(), &[0.0, 0.0, 0.0, 0.0, 0.0, 5.0]);
+        assert_eq!((k.pl_n(), k.gamma()), (&[0.0, 0.0][..], &[1.5, 0.0][..]));
     }
 
     /// A NaN state (what the unchecked update writes for a NaN strain) is

@@ -17,7 +17,7 @@
 use super::kernel::{Branch, return_from_trial, trial_lanes};
 use super::law::{Law, Laws};
 use super::model::Model;
-use super::state::State;
+use super::state::{Committed, State};
 use super::tangent::Corrections;
 use crate::tensor::mandel::{self, Dim, MandelDim, MandelMatrix, MandelVector};
 use crate::tensor::tensor2::Vector;
@@ -123,6 +123,22 @@ where
         eps: &MandelVector<M>,
         to: &mut State<D>,
     ) -> MandelVector<M> {
+        self.stress_from(from.committed(), eps, to)
+    }
+
+    /// [`Model::stress`] from committed variables borrowed from the caller's
+    /// own storage ([`Committed`]): the same stress and new state bit for bit
+    /// as from a [`State`] holding the same values.
+    ///
+    /// # Panics
+    /// If `from` or `to` does not have this model's number of directions (a
+    /// programming error, not a user input).
+    pub fn stress_from(
+        &self,
+        from: Committed<'_, D>,
+        eps: &MandelVector<M>,
+        to: &mut State<D>,
+    ) -> MandelVector<M> {
         self.arch.dispatch(Update::<D, M, false> {
             model: self,
             from,
@@ -147,6 +163,22 @@ where
         to: &mut State<D>,
         tangent: &mut MandelMatrix<M>,
     ) -> MandelVector<M> {
+        self.stress_tangent_from(from.committed(), eps, to, tangent)
+    }
+
+    /// [`Model::stress_tangent`] from committed variables borrowed from the
+    /// caller's own storage ([`Committed`]): the same stress, new state and
+    /// tangent bit for bit as from a [`State`] holding the same values.
+    ///
+    /// # Panics
+    /// As [`Model::stress_from`].
+    pub fn stress_tangent_from(
+        &self,
+        from: Committed<'_, D>,
+        eps: &MandelVector<M>,
+        to: &mut State<D>,
+        tangent: &mut MandelMatrix<M>,
+    ) -> MandelVector<M> {
         let s = self.arch.dispatch(Update::<D, M, true> {
             model: self,
             from,
@@ -166,7 +198,7 @@ where
     #[inline(always)]
     fn update<const TANGENT: bool>(
         &self,
-        from: &State<D>,
+        from: Committed<'_, D>,
         eps: &MandelVector<M>,
         to: &mut State<D>,
         tangent: Option<&mut MandelMatrix<M>>,
@@ -181,7 +213,7 @@ where
     #[inline(always)]
     fn update_with<const TANGENT: bool, S: LawsOf<D, M> + ?Sized>(
         &self,
-        from: &State<D>,
+        from: Committed<'_, D>,
         eps: &MandelVector<M>,
         to: &mut State<D>,
         mut tangent: Option<&mut MandelMatrix<M>>,
@@ -239,7 +271,7 @@ where
         &self,
         c: usize,
         e: &[[f64; D]; D],
-        from: &State<D>,
+        from: Committed<'_, D>,
         to: &mut State<D>,
         acc: &mut [[f64; L]; M],
         corr: &mut Option<Corrections<D, M>>,
@@ -271,17 +303,19 @@ where
         // The trials of all lanes before any branch, so that their latencies overlap.
         let e_t: [[f64; L]; D] =
             std::array::from_fn(|i| std::array::from_fn(|l| v[i][l] - nv[i][l] * e_n[l]));
-        let pl_n0: [f64; L] = lanes_of(&from.pl_n, c);
-        let gamma0: [f64; L] = lanes_of(&from.gamma, c);
-        let pl_t0 = &from.pl_t[c..c + L];
-        let pl_t0l: [[f64; L]; D] = std::array::from_fn(|i| std::array::from_fn(|l| pl_t0[l][i]));
+        let pl_n0: [f64; L] = lanes_of(from.pl_n, c);
+        let gamma0: [f64; L] = lanes_of(from.gamma, c);
+        let pl_t0 = &from.pl_t[c * D..(c + L) * D];
+        let pl_t0l: [[f64; L]; D] =
+            std::array::from_fn(|i| std::array::from_fn(|l| pl_t0[l * D + i]));
         let tr = trial_lanes(laws, c, &e_n, &e_t, &pl_n0, &pl_t0l, &gamma0);
         // The lanes of the new state (sliced once, so that the stores index without checks).
         let out = lanes_mut(to, c, L);
         for l in 0..L {
             let d = c + l;
             let law = laws.at(d);
-            let r = return_from_trial(law, &tr.lane(l), pl_n0[l], &pl_t0[l], gamma0[l]);
+            let pl_t = Vector::<D>::from_fn(|i, _| pl_t0[l * D + i]);
+            let r = return_from_trial(law, &tr.lane(l), pl_n0[l], &pl_t, gamma0[l]);
             s_n[l] = r.s_n;
             for (x, y) in s_t.iter_mut().zip(r.s_t.iter()) {
                 x[l] = *y;
@@ -346,7 +380,7 @@ impl<const D: usize, const M: usize> LawsOf<D, M> for [Law] {
 /// sums and nalgebra's rank-one updates stay out of line, built once).
 struct Update<'a, const D: usize, const M: usize, const TANGENT: bool> {
     model: &'a Model<D, M>,
-    from: &'a State<D>,
+    from: Committed<'a, D>,
     eps: &'a MandelVector<M>,
     to: &'a mut State<D>,
     tangent: Option<&'a mut MandelMatrix<M>>,

@@ -16,8 +16,8 @@ use mohr_core::check::rel_err_slice;
 use mohr_core::granular::continuum::Packing;
 use mohr_core::plasticity::kernel::return_map;
 use mohr_core::plasticity::{
-    Branch, ContactGroup, Dispatch, Flow, GeometryError, Law, LawError, Model, Model2, Model3,
-    State,
+    Branch, Committed, ContactGroup, Dispatch, Flow, GeometryError, Law, LawError, Model, Model2,
+    Model3, State,
 };
 use mohr_core::tensor::mandel::{self, MandelMatrix, MandelVector};
 use mohr_core::{NormalTangential, Tensor2, Vector};
@@ -378,6 +378,28 @@ where
             assert_eq!(bits(s_only.as_slice()), bits(s.as_slice()));
             assert_eq!(state_bits(&only), state_bits(&b));
         }
+        // The committed variables borrowed from one flat row (as the Python
+        // package's state rows and a UMAT's STATEV hold them): the same bits.
+        let n = a.len();
+        let row: Vec<f64> = a
+            .pl_n
+            .iter()
+            .chain(a.pl_t.iter().flat_map(|t| t.iter()))
+            .chain(&a.gamma)
+            .copied()
+            .collect();
+        let (pl_n, rest) = row.split_at(n);
+        let (pl_t, gamma) = rest.split_at(n * D);
+        let from = Committed::<D>::new(pl_n, pl_t, gamma).expect("n, nD, n values");
+        assert_eq!(from, a.committed());
+        let (mut to, mut tc) = (m.initial_state(), MandelMatrix::<M>::zeros());
+        let s_from = m.stress_tangent_from(from, eps, &mut to, &mut tc);
+        assert_eq!(bits(s_from.as_slice()), bits(s.as_slice()));
+        assert_eq!(bits(tc.as_slice()), bits(c.as_slice()));
+        assert_eq!(state_bits(&to), state_bits(&b));
+        let s_from = m.stress_from(from, eps, &mut to);
+        assert_eq!(bits(s_from.as_slice()), bits(s.as_slice()));
+        assert_eq!(state_bits(&to), state_bits(&b));
         for (x, y) in seen.iter_mut().zip(branches(&b)) {
             *x += y;
         }
