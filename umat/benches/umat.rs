@@ -9,7 +9,7 @@
 //! that every call takes the same step; the native update reads the
 //! committed state and writes another, and needs no restoring.
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use mohr_core::tensor::notation::Notation;
 
 #[path = "../tests/umat/common.rs"]
@@ -44,6 +44,7 @@ fn bench(c: &mut Criterion) {
     let lib = umat();
     let linked = Umat::linked();
     let mut io_linked = io.clone();
+    let io_batched = io.clone();
     let mut umat = || {
         io.statev.copy_from_slice(&committed);
         lib.call(&mut io);
@@ -74,6 +75,35 @@ fn bench(c: &mut Criterion) {
         });
         group.bench_function(format!("umat-{round}"), |b| b.iter(&mut umat));
         group.bench_function(format!("umat-linked-{round}"), |b| b.iter(&mut umat_linked));
+        // The call alone: STATEV restored in the untimed setup of each batch
+        // (as a solver copies the committed state long before the call), and
+        // the native update from a fresh copy of the committed state likewise.
+        group.bench_function(format!("native-batched-{round}"), |b| {
+            b.iter_batched_ref(
+                || from.clone(),
+                |f| {
+                    let s = model
+                        .try_stress_tangent(f, black_box(&eps), &mut to, &mut tangent)
+                        .unwrap();
+                    black_box(s[0] + tangent[(0, 0)])
+                },
+                BatchSize::SmallInput,
+            )
+        });
+        group.bench_function(format!("umat-batched-{round}"), |b| {
+            b.iter_batched_ref(
+                || {
+                    let mut x = io_batched.clone();
+                    x.statev.copy_from_slice(&committed);
+                    x
+                },
+                |x| {
+                    lib.call(x);
+                    (x.stress[0], x.ddsdde[0], x.pnewdt)
+                },
+                BatchSize::SmallInput,
+            )
+        });
     }
     group.finish();
 }

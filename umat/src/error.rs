@@ -115,6 +115,17 @@ pub enum UmatError {
         /// The sum.
         value: f64,
     },
+    /// A committed state variable that is not finite (a state this UMAT
+    /// wrote always is): no smaller increment mends it.
+    #[error(
+        "STATEV({index}) = {value}: the committed state is not finite; give STATEV as this UMAT wrote it (all zero for the virgin state)"
+    )]
+    Statev {
+        /// Its 1-based index.
+        index: usize,
+        /// The value given.
+        value: f64,
+    },
     /// The return map refuses the increment.
     #[error("the increment is refused ({error}); a smaller increment may pass")]
     Update {

@@ -6,12 +6,16 @@
 //! callers, tests and benches ([`umat_`]).
 //!
 //! A call updates from the committed state in `STATEV` to the total strain
-//! $\boldsymbol\varepsilon_{n+1} = $ `STRAN + DSTRAN` with
+//! $\boldsymbol\varepsilon_{n+1} = $ `STRAN + DSTRAN` with the update of
 //! [`Model::try_stress_tangent`](mohr_core::plasticity::Model::try_stress_tangent)
 //! — the stress of eq. 67 and its algorithmic (consistent) tangent
 //! $\partial\boldsymbol\sigma_{n+1}/\partial\boldsymbol\varepsilon_{n+1}$ —
 //! exactly the update `mohr drive` makes at each converged step, on the
-//! model it builds for the same material and rule.
+//! model it builds for the same material and rule: the committed variables
+//! read in place from `STATEV`
+//! ([`Model::stress_tangent_from`](mohr_core::plasticity::Model::stress_tangent_from),
+//! the same bits), and what the UMAT writes checked finite as
+//! `try_stress_tangent` checks it, before anything is written.
 //!
 //! # `PROPS` (`*USER MATERIAL, CONSTANTS=7` or `8`)
 //! | | property | range |
@@ -37,7 +41,7 @@
 //! 140 for 28, 165 for 33, 185 for 37, 305 for 61, 3005 for `lebedev:59`
 //! (1059). The directions $c = 0, \dots, n-1$, in the order of the rule's
 //! [`directions`](mohr_quadrature::Rule::directions), hold, one block per
-//! variable ([`point::read_state`]; `STATEV(k)` is 1-based):
+//! variable ([`point::read_state`], [`point::write_state`]; `STATEV(k)` is 1-based):
 //!
 //! | `STATEV(k)` | variable |
 //! |---|---|
@@ -81,10 +85,10 @@
 //! leaves `STRESS`, `STATEV` and `DDSDDE` as they were and lowers `PNEWDT`
 //! (never raises it):
 //! - bad `PROPS`, `NPROPS`, `NSTATV`, `NTENS` / `NDI` / `NSHR`, a null
-//!   pointer: [`PNEWDT_STOP`] ($10^{-6}$), so the solver stops: no smaller
-//!   increment mends them;
-//! - an increment the return map refuses (a non-finite strain or state, a
-//!   step whose stress overflows: [`UpdateError`](mohr_core::plasticity::UpdateError)):
+//!   pointer, a committed `STATEV` value that is not finite: [`PNEWDT_STOP`]
+//!   ($10^{-6}$), so the solver stops: no smaller increment mends them;
+//! - an increment the return map refuses (a non-finite strain, a step
+//!   whose stress, state or tangent overflows: [`UpdateError`](mohr_core::plasticity::UpdateError)):
 //!   [`PNEWDT_CUT`] (0.5), asking for a smaller increment;
 //! - a panic (a defect) is caught at the boundary and reported as a stop.
 //!
@@ -97,34 +101,34 @@
 //! The model of a set of `PROPS(1..7)` is built once per thread and kept
 //! ([`point::CACHE_SIZE`] materials per thread, keyed by the bits of the
 //! properties); a call allocates nothing (callgrind: the same `malloc`
-//! count for 1000 and 2000 calls), copies `STATEV` in and out (three slice
-//! copies each way) and converts the notation around the update, with the
-//! notation a constant in each of its copies of the conversions.
+//! count for 1000 and 2000 calls), reads the committed variables in place
+//! from `STATEV`, checks everything it will write in one vectorized pass
+//! ([`all_finite_in`](mohr_core::plasticity::all_finite_in)), then writes
+//! `STRESS`, `DDSDDE` and the new state (three slice copies into `STATEV`),
+//! the conversions compiled once per notation and `NTENS` so that their
+//! tables and loop bounds are constants.
 //!
 //! Measured on one step of `bazant-oh:21` with the tangent from a mixed
 //! committed state (elastic, sliding and open directions), the step
 //! `umat/benches/umat.rs` times:
 //! - **instructions** (deterministic; `valgrind --tool=callgrind` on
 //!   `examples/overhead.rs`, the 2000-call run minus the 1000-call run):
-//!   5575 a native update, 6919 a call of the linked `umat_` with the
-//!   caller's `STATEV` restore and argument set-up, **+24 %** (it was 7826,
-//!   +40 %, before the conversions were specialised and the tangential
-//!   strains copied as one slice); `umat_` alone 6686 against the 5536 of
-//!   the update inside it, +21 %. The extra 1150 instructions of `umat_`:
-//!   about 490 the notation conversions, strain sum and checks around the
-//!   update, 280 the slice copies of `STATEV` and `STRESS` (`memcpy`), 160
-//!   the pointer and length checks of the C boundary, 120 the cache lookup
-//!   and property checks, 100 the state copies' own code.
-//! - **time** (a shared 2-core machine, load 4–5; noisy): five alternated
-//!   pairs of 2·10⁶ calls of the harness, 0.91–1.40 µs native against
-//!   1.29–1.96 µs for the call, +24…42 % per pair; criterion
-//!   (`cargo bench -p mohr-umat`, alternated in one run) spreads wider still.
-//!
-//! The target, at most 10 % over the native update, is not met:
-//! the call costs about 24 % more instructions. What remains is the price of
-//! the interface itself: the `STATEV` layout is not the state's (two copies
-//! of $5n$ values a call), the Voigt notation is not Mandel's (36 scaled
-//! tangent entries), and the C boundary checks eleven pointers.
+//!   `umat_` 5168 a call against 4798 for the native checked update
+//!   [`Model::try_stress_tangent`](mohr_core::plasticity::Model::try_stress_tangent),
+//!   **+7.7 %**. The checks are part of both (about 900 instructions of
+//!   the native one; the unchecked update alone is 3894, and `umat_` is
+//!   +33 % over that). With the harness's copy of the committed `STATEV`
+//!   before each call (105 values, which a solver makes too, elsewhere) a
+//!   loop iteration costs 5401 against 4815, +12 %. The previous version
+//!   cost 6686 against 5536 (+21 %): it copied `STATEV` into a state before
+//!   the update, converted the tangent through a temporary, and the
+//!   native checks were early-exit loops (5557 → 4798 for both).
+//! - **time** (criterion, `cargo bench -p mohr-umat`, variants alternated
+//!   in one run on an idle 2-core VM; medians): the call with the `STATEV`
+//!   copy in the untimed set-up (`umat-batched`) 531–538 ns against
+//!   511–512 ns for the native update from a fresh copy of the committed
+//!   state (`native-batched`), +4…5 %; with the copy timed (`umat`) 534–536
+//!   ns against 510–517 ns (`native`), +3…5 %.
 
 #![deny(unsafe_code)]
 

@@ -7,7 +7,7 @@ use crate::STATEV_PER_DIRECTION;
 use crate::error::UmatError;
 use crate::props::{self, MAX_PROPS, MIN_PROPS, MODEL_PROPS, Props};
 use mohr_core::MandelMatrix;
-use mohr_core::plasticity::{Model3, State3};
+use mohr_core::plasticity::{Committed, Model3, State3, UpdateError, all_finite, all_finite_in};
 use mohr_core::tensor::notation::Notation;
 use std::cell::RefCell;
 
@@ -77,7 +77,6 @@ pub const CACHE_SIZE: usize = 16;
 struct Entry {
     key: [u64; MODEL_PROPS],
     model: Model3,
-    from: State3,
     to: State3,
     tangent: MandelMatrix<6>,
 }
@@ -95,19 +94,19 @@ fn key(props: &[f64]) -> [u64; MODEL_PROPS] {
 /// The cached entry of `props` (at least [`MODEL_PROPS`] values), built
 /// on a miss: only then are `PROPS(1..7)` parsed and checked.
 fn entry<'c>(cache: &'c mut Vec<Entry>, props: &[f64]) -> Result<&'c mut Entry, UmatError> {
-    let k = key(props);
-    // Element by element (an array `==` calls memcmp).
-    let same = |e: &Entry| e.key.iter().zip(&k).all(|(a, b)| a == b);
+    // Element by element against the bits of `props` (an array `==` calls
+    // memcmp; building the key first costs as much again).
+    let same = |e: &Entry| e.key.iter().zip(props).all(|(k, p)| *k == p.to_bits());
     if let Some(i) = cache.iter().position(same) {
         return Ok(&mut cache[i]);
     }
+    let k = key(props);
     let model = Props::parse(props)?.model()?;
     if cache.len() == CACHE_SIZE {
         cache.remove(0);
     }
     cache.push(Entry {
         key: k,
-        from: model.initial_state(),
         to: model.initial_state(),
         tangent: MandelMatrix::<6>::zeros(),
         model,
@@ -139,9 +138,11 @@ pub fn statev_needed(props: &[f64]) -> Result<usize, UmatError> {
 
 /// One call: the model of `call.props` updated from the state in
 /// `call.statev` to the total strain $\boldsymbol\varepsilon_{n+1}$ =
-/// `STRAN + DSTRAN` ([`Model3::try_stress_tangent`]: the stress of eq. 67
-/// and its algorithmic tangent), written into `STRESS`, `STATEV` and
-/// `DDSDDE`. `nstatv` is `NSTATV` as given (for the message).
+/// `STRAN + DSTRAN` (the update of [`Model3::try_stress_tangent`]: the
+/// stress of eq. 67 and its algorithmic tangent, from the committed
+/// variables read in place), written into `STRESS`, `STATEV` and `DDSDDE`
+/// once all of it is known finite. `nstatv` is `NSTATV` as given (for the
+/// message).
 ///
 /// # Errors
 /// [`UmatError`] for bad properties, too few state variables or a refused
@@ -176,49 +177,107 @@ pub fn update(kinematics: Kinematics, nstatv: i32, call: Call<'_>) -> Result<(),
         }
         // One copy of the conversions per notation, so that the notation
         // is a constant in each and its tables and branches fold away.
-        match notation {
-            Notation::Abaqus => step(Notation::Abaqus, e, &strain, ntens, needed, call),
-            Notation::Kratos => step(Notation::Kratos, e, &strain, ntens, needed, call),
-            Notation::Mandel => step(Notation::Mandel, e, &strain, ntens, needed, call),
+        // And per NTENS, so that the output loops have constant bounds.
+        match (notation, ntens) {
+            (Notation::Abaqus, 6) => step::<6>(Notation::Abaqus, e, &strain, needed, call),
+            (Notation::Abaqus, _) => step::<4>(Notation::Abaqus, e, &strain, needed, call),
+            (Notation::Kratos, 6) => step::<6>(Notation::Kratos, e, &strain, needed, call),
+            (Notation::Kratos, _) => step::<4>(Notation::Kratos, e, &strain, needed, call),
+            (Notation::Mandel, 6) => step::<6>(Notation::Mandel, e, &strain, needed, call),
+            (Notation::Mandel, _) => step::<4>(Notation::Mandel, e, &strain, needed, call),
         }?;
         Ok(())
     })
 }
 
 /// The update of [`update`] past the checks: `strain` (in `notation`) to
-/// Mandel, the committed state of `STATEV`, the update, and `STRESS`,
-/// `DDSDDE`, `STATEV` written.
+/// Mandel, the update from the committed variables read in place from
+/// `STATEV` ([`Model3::stress_tangent_from`], the unchecked update: the
+/// bits of [`Model3::try_stress_tangent`]), then the checks of what is
+/// written — the stress, the new variables of `STATEV` and the tangent
+/// finite, else [`UpdateError::Overflow`], as `try_stress_tangent` refuses
+/// them — and only then `STRESS`, `DDSDDE`, `STATEV` written. (The
+/// increment $\Delta\gamma$ and the opening, which the UMAT does not
+/// return, are not checked; `try_stress_tangent` checks them too.)
 #[inline(always)]
-fn step(
+fn step<const NTENS: usize>(
     notation: Notation,
     e: &mut Entry,
     strain: &[f64; 6],
-    ntens: usize,
     needed: usize,
     call: Call<'_>,
 ) -> Result<(), UmatError> {
     let eps = notation.strain_to_mandel::<3, 6>(strain);
-    read_state(&call.statev[..needed], &mut e.from);
-    let sigma = e
-        .model
-        .try_stress_tangent(&e.from, &eps, &mut e.to, &mut e.tangent)
-        .map_err(|error| UmatError::Update { error })?;
+    let n = e.model.len();
+    let statev = &mut call.statev[..needed];
+    let sigma = {
+        let (pl_n, rest) = statev.split_at(n);
+        let (pl_t, gamma) = rest.split_at(3 * n);
+        let from = Committed::new(pl_n, pl_t, gamma).expect("5n values of STATEV");
+        e.model
+            .stress_tangent_from(from, &eps, &mut e.to, &mut e.tangent)
+    };
+    let to = &e.to;
+    let written: [&[f64]; 5] = [
+        sigma.as_slice(),
+        &to.pl_n,
+        bytemuck::cast_slice(&to.pl_t),
+        &to.gamma,
+        e.tangent.as_slice(),
+    ];
+    // One pass over all; which one failed only on failure: a committed
+    // variable that was not finite, else the first result that is not.
+    if !all_finite_in(&written) {
+        if let Some(k) = statev.iter().position(|x| !x.is_finite()) {
+            return Err(UmatError::Statev {
+                index: k + 1,
+                value: statev[k],
+            });
+        }
+        let what = if !all_finite(written[0]) {
+            "stress"
+        } else if !all_finite_in(&written[1..4]) {
+            "state"
+        } else {
+            "tangent"
+        };
+        let max_abs = eps.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        return Err(UmatError::Update {
+            error: UpdateError::Overflow { max_abs, what },
+        });
+    }
     let s = notation.stress_from_mandel::<3, 6>(&sigma);
-    call.stress.copy_from_slice(&s[..ntens]);
-    write_tangent(notation, &e.tangent, ntens, call.ddsdde);
-    write_state(&e.to, &mut call.statev[..needed]);
+    call.stress.copy_from_slice(&s[..NTENS]);
+    write_tangent::<NTENS>(notation, &e.tangent, call.ddsdde);
+    write_state(to, statev);
     Ok(())
 }
 
 /// `DDSDDE(a, b)` at offset `a + NTENS·b` (column-major), the leading
 /// `NTENS × NTENS` block of the tangent in `notation` (in plane strain the
-/// rows and columns 11, 22, 33, 12).
+/// rows and columns 11, 22, 33, 12): the entries of
+/// [`Notation::tangent_from_mandel`] bit for bit (the same operations on
+/// each entry), written in place, the loops of constant length so that
+/// they unroll and the notation's tables fold.
 #[inline(always)]
-fn write_tangent(notation: Notation, c: &MandelMatrix<6>, ntens: usize, ddsdde: &mut [f64]) {
-    let v = notation.tangent_from_mandel::<3, 6>(c);
-    for (b, column) in ddsdde.chunks_exact_mut(ntens).enumerate() {
-        for (a, x) in column.iter_mut().enumerate() {
-            *x = v[a][b];
+fn write_tangent<const NTENS: usize>(notation: Notation, c: &MandelMatrix<6>, ddsdde: &mut [f64]) {
+    let idx = notation.mandel_index::<3, 6>();
+    let voigt = notation.is_voigt();
+    let shear = |m: usize| mohr_core::tensor::mandel::component_scale::<3, 6>(m) != 1.0;
+    let c = c.as_slice();
+    for (b, column) in ddsdde[..NTENS * NTENS].chunks_exact_mut(NTENS).enumerate() {
+        let mb = idx[b];
+        for (a, y) in column.iter_mut().enumerate() {
+            let ma = idx[a];
+            // Column-major Mandel storage: entry (ma, mb) at ma + 6 mb.
+            let mut x = c[ma + 6 * mb];
+            if voigt && shear(ma) {
+                x = mohr_core::tensor::mandel::from_mandel::<3, 6>(ma, x);
+            }
+            if voigt && shear(mb) {
+                x = 0.5 * mohr_core::tensor::mandel::to_mandel::<3, 6>(mb, x);
+            }
+            *y = x;
         }
     }
 }

@@ -4,6 +4,7 @@
 
 use crate::c_driver::{driver, line, run};
 use crate::common::{Io, umat};
+use mohr_umat::point::{self, Call, Kinematics};
 use mohr_umat::{PNEWDT_CUT, PNEWDT_STOP};
 
 /// The triaxial path's material on bazant-oh:21 (105 state variables).
@@ -221,5 +222,49 @@ fn nstatv_is_five_per_direction() {
             Ok(needed),
             "code {code}"
         );
+    }
+}
+
+/// A committed state variable that is not finite (the C driver keeps its
+/// own STATEV, so this is called in process): named by its 1-based index,
+/// PNEWDT lowered to stop, nothing written.
+#[test]
+fn a_committed_state_that_is_not_finite_is_named() {
+    let (base, _) = loaded();
+    for (k, bad, text) in [
+        (
+            30,
+            f64::NAN,
+            "STATEV(31) = NaN: the committed state is not finite; give STATEV as this UMAT wrote it",
+        ),
+        (
+            104,
+            f64::INFINITY,
+            "STATEV(105) = inf: the committed state is not finite",
+        ),
+        (
+            0,
+            f64::NEG_INFINITY,
+            "STATEV(1) = -inf: the committed state is not finite",
+        ),
+    ] {
+        let mut io = base.clone();
+        io.statev[k] = bad;
+        let before = bits(&io);
+        let call = Call {
+            stress: &mut io.stress,
+            statev: &mut io.statev,
+            ddsdde: &mut io.ddsdde,
+            stran: &io.stran,
+            dstran: &io.dstran,
+            props: &io.props,
+        };
+        let error = point::update(Kinematics::ThreeD, 105, call).expect_err("refused");
+        assert!(error.to_string().starts_with(text), "{error}");
+        assert_eq!(error.pnewdt(), PNEWDT_STOP);
+        assert_eq!(bits(&io), before, "nothing written");
+        umat().call(&mut io);
+        assert_eq!(io.pnewdt, PNEWDT_STOP);
+        assert_eq!(bits(&io), before, "nothing written through umat_ either");
     }
 }
