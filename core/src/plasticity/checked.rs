@@ -17,7 +17,7 @@
 //! small rules the driver iterates on.
 
 use super::model::Model;
-use super::state::State;
+use super::state::{Committed, State};
 use crate::tensor::mandel::{Dim, MandelDim, MandelMatrix, MandelVector};
 use thiserror::Error;
 
@@ -110,9 +110,8 @@ where
         eps: &MandelVector<M>,
         to: &mut State<D>,
     ) -> Result<MandelVector<M>, UpdateError> {
-        let max_abs = finite_strain(eps).inspect_err(|_| to.clone_from(from))?;
-        let s = self.stress(from, eps, to);
-        refuse(from, to, max_abs, &s, &[]).map(|()| s)
+        self.try_stress_from(from.committed(), eps, to)
+            .inspect_err(|_| to.clone_from(from))
     }
 
     /// [`Model::stress_tangent`] for a strain from outside: the same stress
@@ -131,36 +130,76 @@ where
         to: &mut State<D>,
         tangent: &mut MandelMatrix<M>,
     ) -> Result<MandelVector<M>, UpdateError> {
-        let max_abs = finite_strain(eps).inspect_err(|_| {
-            to.clone_from(from);
-            tangent.fill(f64::NAN);
-        })?;
-        let s = self.stress_tangent(from, eps, to, tangent);
-        refuse(from, to, max_abs, &s, tangent.as_slice())
+        self.try_stress_tangent_from(from.committed(), eps, to, tangent)
+            .inspect_err(|_| to.clone_from(from))
+    }
+
+    /// [`Model::try_stress`] from committed variables borrowed from the
+    /// caller's own storage ([`Committed`], [`Model::stress_from`]): the
+    /// same stress and new state bit for bit, or the same error.
+    ///
+    /// # Errors
+    /// [`UpdateError`]; what `to` then holds is unspecified (there is no
+    /// [`State`] to reset it to: a caller keeps its committed variables).
+    ///
+    /// # Panics
+    /// As [`Model::stress_from`].
+    pub fn try_stress_from(
+        &self,
+        from: Committed<'_, D>,
+        eps: &MandelVector<M>,
+        to: &mut State<D>,
+    ) -> Result<MandelVector<M>, UpdateError> {
+        finite_strain(eps)?;
+        let s = self.stress_from(from, eps, to);
+        refuse(to, eps, &s, &[]).map(|()| s)
+    }
+
+    /// [`Model::try_stress_tangent`] from committed variables borrowed from
+    /// the caller's own storage ([`Committed`], [`Model::stress_tangent_from`]):
+    /// the same stress, new state and tangent bit for bit, or the same error.
+    ///
+    /// # Errors
+    /// [`UpdateError`]; `tangent` is then NaN and what `to` holds is
+    /// unspecified (as [`Model::try_stress_from`]).
+    ///
+    /// # Panics
+    /// As [`Model::stress_from`].
+    pub fn try_stress_tangent_from(
+        &self,
+        from: Committed<'_, D>,
+        eps: &MandelVector<M>,
+        to: &mut State<D>,
+        tangent: &mut MandelMatrix<M>,
+    ) -> Result<MandelVector<M>, UpdateError> {
+        finite_strain(eps).inspect_err(|_| tangent.fill(f64::NAN))?;
+        let s = self.stress_tangent_from(from, eps, to, tangent);
+        refuse(to, eps, &s, tangent.as_slice())
             .map(|()| s)
             .inspect_err(|_| tangent.fill(f64::NAN))
     }
 }
 
-/// The largest $|\varepsilon_a|$, or the first non-finite component.
-fn finite_strain<const M: usize>(eps: &MandelVector<M>) -> Result<f64, UpdateError> {
-    let mut max_abs = 0.0_f64;
-    for (component, &value) in eps.iter().enumerate() {
-        if !value.is_finite() {
-            return Err(UpdateError::NonFiniteStrain { component, value });
-        }
-        max_abs = max_abs.max(value.abs());
+/// `Ok` if every strain component is finite (one branch-free pass); else
+/// the first that is not.
+fn finite_strain<const M: usize>(eps: &MandelVector<M>) -> Result<(), UpdateError> {
+    if all_finite(eps.as_slice()) {
+        return Ok(());
     }
-    Ok(max_abs)
+    let component = eps.iter().position(|x| !x.is_finite()).unwrap_or(0);
+    Err(UpdateError::NonFiniteStrain {
+        component,
+        value: eps[component],
+    })
 }
 
 /// `Ok` if the stress, the new state and the `tangent` entries (none for
 /// the stress alone) are finite, in one pass ([`all_finite_in`]); else
-/// resets `to` to `from` and names the first that is not.
+/// names the first that is not, with the largest $|\varepsilon_a|$ of `eps`.
+#[inline(always)]
 fn refuse<const D: usize, const M: usize>(
-    from: &State<D>,
-    to: &mut State<D>,
-    max_abs: f64,
+    to: &State<D>,
+    eps: &MandelVector<M>,
     stress: &MandelVector<M>,
     tangent: &[f64],
 ) -> Result<(), UpdateError> {
@@ -182,7 +221,7 @@ fn refuse<const D: usize, const M: usize>(
     } else {
         "tangent"
     };
-    to.clone_from(from);
+    let max_abs = eps.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
     Err(UpdateError::Overflow { max_abs, what })
 }
 
@@ -201,7 +240,15 @@ mod tests {
     #[test]
     fn all_finite_finds_every_non_finite_value() {
         use super::{all_finite, all_finite_in};
-        let finite = [1.0, -0.0, f64::MAX, -f64::MAX, f64::MIN_POSITIVE, 5e-324, -3.5];
+        let finite = [
+            1.0,
+            -0.0,
+            f64::MAX,
+            -f64::MAX,
+            f64::MIN_POSITIVE,
+            5e-324,
+            -3.5,
+        ];
         for len in 0..=19 {
             let base: Vec<f64> = (0..len).map(|i| finite[i % finite.len()]).collect();
             assert!(all_finite(&base), "{len}");
@@ -220,6 +267,33 @@ mod tests {
 
     fn law() -> Law {
         Law::coulomb(5.0e4, 2.0e4, 30.0, Flow::NonAssociated).expect("law")
+    }
+
+    /// A step that succeeds: the checked update from borrowed committed
+    /// variables gives the bits of the one from the state.
+    #[test]
+    fn checked_update_from_borrowed_variables_is_the_same() {
+        let m = model();
+        let from = mixed(&m);
+        let eps = MandelVector::<6>::from([-1.1, 0.4, 0.1, 0.35, -0.25, 0.55]) * 1e-3;
+        let (mut a, mut b) = (m.initial_state(), m.initial_state());
+        let (mut ca, mut cb) = (MandelMatrix::<6>::zeros(), MandelMatrix::<6>::zeros());
+        let sa = m
+            .try_stress_tangent(&from, &eps, &mut a, &mut ca)
+            .expect("finite");
+        let sb = m
+            .try_stress_tangent_from(from.committed(), &eps, &mut b, &mut cb)
+            .expect("finite");
+        assert_eq!((sa, ca, &a), (sb, cb, &b));
+        let sc = m
+            .try_stress_from(from.committed(), &eps, &mut b)
+            .expect("finite");
+        assert_eq!((sa, &a), (sc, &b));
+        assert!(
+            a.branch
+                .iter()
+                .any(|&x| x != crate::plasticity::Branch::Elastic)
+        );
     }
 
     fn model() -> Model3 {
@@ -270,9 +344,18 @@ mod tests {
             }
             let mut c = MandelMatrix::<6>::identity();
             let mut to = m.initial_state();
-            assert!(m.try_stress_tangent(&from, &eps, &mut to, &mut c).is_err());
+            let et = m.try_stress_tangent(&from, &eps, &mut to, &mut c);
+            // (compared as text: a NaN value is not equal to itself)
+            assert_eq!(et.err().map(|e| e.to_string()), Some(e.to_string()));
             assert_eq!(to, from);
             assert!(c.iter().all(|v| v.is_nan()), "{x}: tangent {c}");
+            // From borrowed committed variables: the same errors, NaN tangent.
+            let mut c = MandelMatrix::<6>::identity();
+            let ef = m.try_stress_tangent_from(from.committed(), &eps, &mut to, &mut c);
+            assert_eq!(ef.err().map(|e| e.to_string()), Some(e.to_string()));
+            assert!(c.iter().all(|v| v.is_nan()), "{x}: tangent {c}");
+            let ef = m.try_stress_from(from.committed(), &eps, &mut to);
+            assert_eq!(ef.err().map(|e| e.to_string()), Some(e.to_string()));
             // The unchecked path: a non-finite stress never comes with a finite tangent.
             let s = m.stress_tangent(&from, &eps, &mut to, &mut c);
             assert!(!s.iter().all(|v| v.is_finite()), "{x}: {s}");

@@ -161,9 +161,18 @@ mod tests {
         use super::Committed;
         let (a, b, c) = ([0.0; 4], [0.0; 12], [0.0; 3]);
         assert!(Committed::<3>::new(&a, &b, &a).is_some_and(|x| x.len() == 4));
-        assert!(Committed::<3>::new(&a, &b, &c).is_none(), "gamma of 3, not 4");
-        assert!(Committed::<3>::new(&a, &b[..11], &a).is_none(), "pl_t of 11, not 12");
-        assert!(Committed::<2>::new(&a, &b, &a).is_none(), "pl_t of 12, not 8");
+        assert!(
+            Committed::<3>::new(&a, &b, &c).is_none(),
+            "gamma of 3, not 4"
+        );
+        assert!(
+            Committed::<3>::new(&a, &b[..11], &a).is_none(),
+            "pl_t of 11, not 12"
+        );
+        assert!(
+            Committed::<2>::new(&a, &b, &a).is_none(),
+            "pl_t of 12, not 8"
+        );
         assert!(Committed::<2>::new(&[], &[], &[]).is_some_and(|x| x.is_empty()));
         let mut s = State::<3>::new(2);
         s.pl_t[1][2] = 5.0;
