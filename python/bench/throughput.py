@@ -17,15 +17,25 @@ Prints, per variant, the median and range of the wall time (points/s) and
 the mean CPU time per run summed over the process's threads
 (mohr._cpu_seconds, /proc/self/task/*/schedstat, the same clock for both;
 robust to other processes on a shared machine), and each ratio to native
-checked. The native runs are timed inside Rust around the update alone."""
+checked; then the ratios paired per repetition (each variant against the
+native checked run of the same repetition), robust to a machine whose speed
+drifts between repetitions. The native runs are timed inside Rust around the
+update alone."""
 
 import argparse
+import os
 import statistics
 import time
 
-import numpy as np
+# NumPy's OpenBLAS keeps worker threads that spin after a call; on a
+# 2-core machine they took CPU from the update's threads (and counted in the
+# process's CPU time): 127 ms against 86 ms CPU per run of the unchecked
+# native update. Nothing here calls BLAS; one thread, before numpy loads.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-import mohr
+import numpy as np  # noqa: E402
+
+import mohr  # noqa: E402
 
 
 def main():
@@ -72,6 +82,17 @@ def main():
         w, u = statistics.median(wall[k]), statistics.mean(cpu[k])
         print(f"{k:16s} wall median {n / w / 1e6:6.3f} Mpoints/s (range {n / max(wall[k]) / 1e6:.3f}-"
               f"{n / min(wall[k]) / 1e6:.3f}), ratio {bw / w:5.3f} | CPU {u * 1e3:7.1f} ms/run, ratio {bc / u:5.3f}")
+    # Per repetition, each variant against the native checked run of the same
+    # repetition (seconds apart, so a machine whose speed drifts between
+    # repetitions -- a shared VM -- weighs on both alike): median and range.
+    print("paired with native checked of the same repetition (throughput ratio, wall | CPU):")
+    for k in wall:
+        if k == "native checked":
+            continue
+        rw = sorted(b / x for b, x in zip(wall["native checked"], wall[k]))
+        rc = sorted(b / x for b, x in zip(cpu["native checked"], cpu[k]))
+        print(f"  {k:16s} wall median {statistics.median(rw):5.3f} (range {rw[0]:.3f}-{rw[-1]:.3f})"
+              f" | CPU median {statistics.median(rc):5.3f} (range {rc[0]:.3f}-{rc[-1]:.3f})")
 
 
 if __name__ == "__main__":

@@ -19,7 +19,7 @@ use mohr::cli::card::CardError;
 use mohr::cli::drive::card_model;
 use mohr::cli::rules::AnyRule;
 use mohr_core::Material;
-use mohr_core::plasticity::{Branch, Flow, Model, State};
+use mohr_core::plasticity::{Branch, Committed, Flow, Model, State, all_finite};
 use mohr_core::tensor::mandel::{Dim, MandelDim};
 use mohr_core::tensor::notation::Notation;
 use mohr_quadrature::Rule;
@@ -94,11 +94,11 @@ pub fn store<const D: usize>(state: &State<D>, row: &mut [f64]) {
     let (g, rest) = rest.split_at_mut(n);
     let (dg, rest) = rest.split_at_mut(n);
     let (op, br) = rest.split_at_mut(n);
-    pn.copy_from_slice(&state.pl_n);
-    for (out, t) in pt.chunks_exact_mut(D).zip(&state.pl_t) {
-        out.copy_from_slice(t.as_slice());
-    }
-    g.copy_from_slice(&state.gamma);
+    // pl_t as the one slice of nD floats it is in memory: one copy.
+    let committed = state.committed();
+    pn.copy_from_slice(committed.pl_n());
+    pt.copy_from_slice(committed.pl_t());
+    g.copy_from_slice(committed.gamma());
     dg.copy_from_slice(&state.dgamma);
     op.copy_from_slice(&state.opening);
     for (out, b) in br.iter_mut().zip(&state.branch) {
@@ -116,12 +116,11 @@ pub struct BadState {
     pub what: &'static str,
 }
 
-/// Reads one row of the layout of the [module docs](self) into `state`,
-/// refusing a branch code other than 0, 1, 2 and, if `scan`, a non-finite
-/// variable (a caller that has checked the row passes `scan` false).
-pub fn load<const D: usize>(row: &[f64], state: &mut State<D>, scan: bool) -> Result<(), BadState> {
-    // One branch-free pass over the row (vectorized); the column only on failure.
-    if scan && !row.iter().fold(true, |ok, x| ok & x.is_finite()) {
+/// Checks one row of `n` directions in the layout of the [module docs](self):
+/// every float finite and every branch code 0, 1 or 2 (one branch-free
+/// pass over the row; the column only on failure).
+pub fn check<const D: usize>(row: &[f64], n: usize) -> Result<(), BadState> {
+    if !all_finite(row) {
         let column = row.iter().position(|x| !x.is_finite()).unwrap_or(0);
         return Err(BadState {
             column,
@@ -129,18 +128,44 @@ pub fn load<const D: usize>(row: &[f64], state: &mut State<D>, scan: bool) -> Re
             what: "a variable that must be finite",
         });
     }
+    let codes = n * (D + 4);
+    if !row[codes..]
+        .iter()
+        .fold(true, |ok, &c| ok & branch_of(c).is_some())
+    {
+        let c = row[codes..]
+            .iter()
+            .position(|&c| branch_of(c).is_none())
+            .unwrap_or(0);
+        return Err(BadState {
+            column: codes + c,
+            value: row[codes + c],
+            what: "a branch code (0 elastic, 1 sliding, 2 open)",
+        });
+    }
+    Ok(())
+}
+
+/// The committed variables of one row of `n` directions (its first three
+/// blocks), borrowed: what the update reads ([`Committed`]).
+pub fn committed<const D: usize>(row: &[f64], n: usize) -> Committed<'_, D> {
+    let (pl_n, rest) = row.split_at(n);
+    let (pl_t, rest) = rest.split_at(n * D);
+    Committed::new(pl_n, pl_t, &rest[..n]).expect("a row of n (5 + D) floats")
+}
+
+/// Reads one row of the layout of the [module docs](self) into `state`,
+/// refusing what [`check`] refuses.
+pub fn load<const D: usize>(row: &[f64], state: &mut State<D>) -> Result<(), BadState> {
     let n = state.len();
+    check::<D>(row, n)?;
     let (pn, rest) = row.split_at(n);
     let (pt, rest) = rest.split_at(n * D);
     let (g, rest) = rest.split_at(n);
     let (dg, rest) = rest.split_at(n);
     let (op, br) = rest.split_at(n);
-    for (c, (code, b)) in br.iter().zip(state.branch.iter_mut()).enumerate() {
-        *b = branch_of(*code).ok_or(BadState {
-            column: n * (D + 4) + c,
-            value: *code,
-            what: "a branch code (0 elastic, 1 sliding, 2 open)",
-        })?;
+    for (b, code) in state.branch.iter_mut().zip(br) {
+        *b = branch_of(*code).unwrap_or(Branch::Elastic);
     }
     state.pl_n.copy_from_slice(pn);
     for (t, v) in state.pl_t.iter_mut().zip(pt.chunks_exact(D)) {

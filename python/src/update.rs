@@ -3,17 +3,19 @@
 //! and `mohr._native_benchmark` (the same update on Rust-owned data, timed
 //! in the same process, for `python/bench/throughput.py`).
 //!
-//! Each point $i$ goes from its committed state `state_in[i]` to the total
-//! strain `strain[i]` by [`Model::try_stress_tangent`] (or
-//! [`Model::try_stress`] without the tangent): the stress of eqs. 57, 67 and
-//! the algorithmic tangent, bit for bit those of the unchecked update, or an
-//! error for a strain, stress, state or tangent that is not finite. The
-//! points run in parallel (rayon) with the GIL released.
+//! Each point $i$ goes from its committed state `state_in[i]`, read in place
+//! from the row, to the total strain `strain[i]` by
+//! [`Model::try_stress_tangent_from`] (or [`Model::try_stress_from`] without
+//! the tangent): the stress of eqs. 57, 67 and the algorithmic tangent, bit
+//! for bit those of the unchecked update, or an error for a strain, stress,
+//! state or tangent that is not finite; within the bound of
+//! [`within_bound`], which excludes those errors, by the unchecked update
+//! itself. The points run in parallel (rayon) with the GIL released.
 
 use crate::arrays::{checked, data, data_mut, read, write};
 use crate::errors;
-use crate::model::{AnyModel, PyModel, branch_of, load, notation, store, stride};
-use mohr_core::plasticity::{Model, State};
+use crate::model::{AnyModel, PyModel, branch_of, check, committed, load, notation, store, stride};
+use mohr_core::plasticity::{Model, State, all_finite};
 use mohr_core::tensor::mandel::{Dim, MandelDim, MandelMatrix, MandelVector};
 use mohr_core::tensor::notation::Notation;
 use numpy::{
@@ -31,9 +33,9 @@ pub struct Outputs<'a> {
     pub stress: &'a mut [f64],
     /// `(n, ntens, ntens)`, or none when the tangent is not wanted.
     pub tangent: Option<&'a mut [f64]>,
-    /// Whether [`within_bound`] has checked every state float finite, so
-    /// that [`load`] need not scan the row again.
-    pub scanned: bool,
+    /// Whether [`within_bound`] held for every input of the call, so that
+    /// the rows are read in place and the unchecked update runs ([`point`]).
+    pub proven: bool,
 }
 
 /// The number of points and read-only views of the checked `strain` and
@@ -51,12 +53,21 @@ type Updated<'py> = (
     Bound<'py, PyArrayDyn<f64>>,
 );
 
-/// Per-thread scratch: the committed and the new state of one point, its tangent.
-type Scratch<const D: usize, const M: usize> = (State<D>, State<D>, MandelMatrix<M>);
+/// Per-thread scratch: the new state of one point and its tangent.
+type Scratch<const D: usize, const M: usize> = (State<D>, MandelMatrix<M>);
 
 /// The update of point `i`: strain row `e` (in `notation`), state row
 /// `from`; writes the rows `to`, `sigma` and, if given, `c`. An error is
 /// `(i, message)`.
+///
+/// The committed variables are read in place from the row
+/// ([`mohr_core::plasticity::Committed`]). With `proven` ([`within_bound`]
+/// held for the whole call: every input is finite and valid and no step can
+/// overflow) the unchecked update runs ([`Model::stress_tangent_from`],
+/// [`Model::stress_from`]): the bits of the checked one, whose checks the
+/// bound makes redundant. Otherwise the row is checked ([`check`]) and the
+/// checked update runs ([`Model::try_stress_tangent_from`],
+/// [`Model::try_stress_from`]).
 #[allow(clippy::too_many_arguments)]
 fn point<const D: usize, const M: usize>(
     model: &Model<D, M>,
@@ -65,7 +76,7 @@ fn point<const D: usize, const M: usize>(
     e: &[f64],
     from: &[f64],
     scratch: &mut Scratch<D, M>,
-    scanned: bool,
+    proven: bool,
     to: &mut [f64],
     sigma: &mut [f64],
     c: Option<&mut [f64]>,
@@ -73,16 +84,7 @@ fn point<const D: usize, const M: usize>(
 where
     Dim<D>: MandelDim<M>,
 {
-    let (committed, new, tangent) = scratch;
-    load(from, committed, !scanned).map_err(|b| {
-        (
-            i,
-            format!(
-                "state_in[{i}, {}] = {} is not {}; give a state from Model.initial_state or a previous update",
-                b.column, b.value, b.what
-            ),
-        )
-    })?;
+    let (new, tangent) = scratch;
     // Mandel is mohr's own storage: the notation's identity, bit for bit
     // (tensor::notation), copied without the index tables on this hot path.
     let mandel = notation == Notation::Mandel;
@@ -93,11 +95,29 @@ where
         given.copy_from_slice(e);
         notation.strain_to_mandel::<D, M>(&given)
     };
+    let n = model.len();
+    if !proven {
+        check::<D>(from, n).map_err(|b| {
+            (
+                i,
+                format!(
+                    "state_in[{i}, {}] = {} is not {}; give a state from Model.initial_state or a previous update",
+                    b.column, b.value, b.what
+                ),
+            )
+        })?;
+    }
+    let from = committed::<D>(from, n);
+    let refused = |err| (i, format!("strain[{i}]: {err}"));
     let s = match c {
         Some(c) => {
-            let s = model
-                .try_stress_tangent(committed, &eps, new, tangent)
-                .map_err(|err| (i, format!("strain[{i}]: {err}")))?;
+            let s = if proven {
+                model.stress_tangent_from(from, &eps, new, tangent)
+            } else {
+                model
+                    .try_stress_tangent_from(from, &eps, new, tangent)
+                    .map_err(refused)?
+            };
             if mandel {
                 // Row-major, straight from the column-major storage (no
                 // transposed temporary): row a of `c` is entry a of every column.
@@ -117,10 +137,13 @@ where
             }
             s
         }
-        None => model
-            .try_stress(committed, &eps, new)
-            .map_err(|err| (i, format!("strain[{i}]: {err}")))?,
+        None if proven => model.stress_from(from, &eps, new),
+        None => model.try_stress_from(from, &eps, new).map_err(refused)?,
     };
+    debug_assert!(
+        !proven || all_finite(s.as_slice()),
+        "within_bound admitted an overflow"
+    );
     if mandel {
         sigma.copy_from_slice(s.as_slice());
     } else {
@@ -128,6 +151,24 @@ where
     }
     store(new, to);
     Ok(())
+}
+
+/// How many rows ahead of the point being updated [`read_ahead`] reads.
+const AHEAD: usize = 4;
+
+/// One float of every cache line of row `i + AHEAD` of `state_in` (if there
+/// is one), read now so that the row is on its way from memory while point
+/// `i` is updated: the hardware prefetcher did not keep up with rows of
+/// 1344 bytes read about one per microsecond (10⁵ points × 21 directions:
+/// `python/bench/throughput.py` wall ratio to native 0.87–0.90 without,
+/// 0.90–0.91 with, alternated). A plain load (`black_box` keeps it), no
+/// `unsafe` prefetch intrinsic.
+#[inline(always)]
+fn read_ahead(state_in: &[f64], nstate: usize, i: usize) {
+    let start = (i + AHEAD) * nstate;
+    if let Some(row) = state_in.get(start..start + nstate) {
+        std::hint::black_box(row.iter().step_by(8).fold(0.0, |t, x| t + x));
+    }
 }
 
 /// The update of every point into `out`, in parallel; the error of the
@@ -143,14 +184,8 @@ where
     Dim<D>: MandelDim<M>,
 {
     let nstate = model.len() * stride(D);
-    let scanned = out.scanned;
-    let init = || -> Scratch<D, M> {
-        (
-            State::new(model.len()),
-            State::new(model.len()),
-            MandelMatrix::<M>::zeros(),
-        )
-    };
+    let proven = out.proven;
+    let init = || -> Scratch<D, M> { (State::new(model.len()), MandelMatrix::<M>::zeros()) };
     let rows = strain
         .par_chunks(M)
         .zip(state_in.par_chunks(nstate))
@@ -161,14 +196,16 @@ where
             .zip(t.par_chunks_mut(M * M))
             .enumerate()
             .map_init(init, |scr, (i, ((((e, f), to), s), c))| {
-                point(model, notation, i, e, f, scr, scanned, to, s, Some(c))
+                read_ahead(state_in, nstate, i);
+                point(model, notation, i, e, f, scr, proven, to, s, Some(c))
             })
             .filter_map(Result::err)
             .min_by_key(|e| e.0),
         None => rows
             .enumerate()
             .map_init(init, |scr, (i, (((e, f), to), s))| {
-                point(model, notation, i, e, f, scr, scanned, to, s, None)
+                read_ahead(state_in, nstate, i);
+                point(model, notation, i, e, f, scr, proven, to, s, None)
             })
             .filter_map(Result::err)
             .min_by_key(|e| e.0),
@@ -239,11 +276,18 @@ fn within_bound(lambda: f64, strain: &[f64], state: &[f64], nstate: usize, ndir:
     }
     // B ≤ √(LIMIT/Λ¹⁶) (≥ 1); a NaN or infinity fails the comparison.
     let max_b = (LIMIT / l16).sqrt();
+    // Branch-free folds (vectorized), over blocks of 256 rows per task.
     let small = |v: &[f64]| v.iter().fold(true, |ok, x| ok & (x.abs() <= max_b));
+    let codes = |row: &[f64]| {
+        row[nstate - ndir..]
+            .iter()
+            .fold(true, |ok, &c| ok & branch_of(c).is_some())
+    };
     strain.par_chunks(1 << 14).all(small)
-        && state
-            .par_chunks(nstate)
-            .all(|row| small(row) && row[nstate - ndir..].iter().all(|&c| branch_of(c).is_some()))
+        && state.par_chunks(nstate * 256).all(|rows| {
+            rows.chunks_exact(nstate)
+                .fold(true, |ok, row| ok & small(row) & codes(row))
+        })
 }
 
 /// `dst = src`, in parallel chunks.
@@ -323,11 +367,15 @@ impl PyModel {
     /// `atomic=False` skips the first pass and always writes the outputs
     /// directly; on an error the outputs may then be partly written
     /// (`state_in` never is), which a caller that discards them on an
-    /// exception can accept. The first pass reads the state once more:
-    /// about 15–20 ms CPU per 10⁵ points × 21 directions (134 MB), against
-    /// the 18–23 ms of the scratch copy it replaces (`python/bench/throughput.py`:
-    /// CPU ratio to the native checked loop 0.73–0.82 for the default,
-    /// 0.87–0.91 for `atomic=False`).
+    /// exception can accept. Either way the committed variables are read
+    /// in place from the rows; within the bound the unchecked update runs
+    /// (the bound excludes what the checks refuse), else the checked one.
+    /// The first pass reads the state once more (134 MB for 10⁵ points × 21
+    /// directions, 6–8 ms at this machine's 17–22 GB/s): the price of
+    /// writing nothing on error. `python/bench/throughput.py` (throughput
+    /// ratio to the native checked loop, paired per repetition, medians of
+    /// 21 repetitions, two runs on a shared 2-core VM): 0.83–0.90 for the
+    /// default, 0.87–0.91 for `atomic=False`.
     #[pyo3(signature = (strain, state_in, state_out, stress, tangent = None, *, notation = "mandel", atomic = true))]
     #[allow(clippy::too_many_arguments)]
     fn update_into(
@@ -378,7 +426,7 @@ impl PyModel {
                 state: state_out,
                 stress,
                 tangent,
-                scanned: within,
+                proven: within,
             };
             return self
                 .dispatch(py, notation, strain, state_in, out)
@@ -404,7 +452,7 @@ impl PyModel {
             state: s_state,
             stress: s_stress,
             tangent: tangent.is_some().then_some(&mut *s_tangent),
-            scanned: false,
+            proven: false,
         };
         self.dispatch(py, notation, strain, state_in, out)
             .map_err(errors::value)?;
@@ -442,7 +490,7 @@ impl PyModel {
                 state: data_mut(&mut so)?,
                 stress: data_mut(&mut s)?,
                 tangent: t.as_mut().map(data_mut).transpose()?,
-                scanned: false,
+                proven: false,
             };
             // Fresh arrays: written directly, dropped on error.
             self.dispatch(py, notation, data(&strain)?, data(&state_in)?, out)
@@ -506,7 +554,7 @@ where
         .chunks_exact(nstate)
         .map(|row| {
             let mut s = State::new(model.len());
-            load(row, &mut s, true).map(|()| s)
+            load(row, &mut s).map(|()| s)
         })
         .collect::<Result<Vec<_>, _>>()
         .map_err(|b| {

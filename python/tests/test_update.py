@@ -40,6 +40,32 @@ def test_update_into_matches_update(fixture, request):
     assert (branch > 0).any()
 
 
+@pytest.mark.parametrize("fixture, notation", [("model2", "mandel"), ("model3", "mandel"), ("model3", "abaqus")])
+def test_the_three_paths_give_the_same_bits_from_a_plastic_state(fixture, notation, request):
+    """Within the bound the default update_into reads the committed
+    variables in place from the rows and runs the unchecked update (the
+    bound excludes what the checks refuse); atomic=False loads each row and
+    runs the checked update; update allocates and runs the checked update.
+    From a state with sliding and open directions (two steps), with and
+    without the tangent, all three agree bit for bit."""
+    model = request.getfixturevalue(fixture)
+    n, m = 301, model.ntens
+    eps = strains(n, m, scale=2e-3, seed=5)
+    _, _, s1 = model.update(0.5 * eps, model.initial_state(n), notation=notation)
+    assert (model.state_field(s1, "branch") > 0).any(), "a plastic committed state"
+    stress, tangent, s2 = model.update(eps, s1, notation=notation)
+    stress_only, none, s2b = model.update(eps, s1, notation=notation, tangent=False)
+    assert none is None and np.array_equal(stress_only, stress) and np.array_equal(s2b, s2)
+    for atomic in (True, False):
+        out = (np.empty_like(s1), np.empty((n, m)), np.empty((n, m, m)))
+        model.update_into(eps, s1, *out, notation=notation, atomic=atomic)
+        assert np.array_equal(out[0], s2) and np.array_equal(out[1], stress)
+        assert np.array_equal(out[2], tangent)
+        out = (np.empty_like(s1), np.empty((n, m)))
+        model.update_into(eps, s1, *out, notation=notation, atomic=atomic)
+        assert np.array_equal(out[0], s2) and np.array_equal(out[1], stress)
+
+
 def test_without_tangent_same_stress(model3):
     eps = strains(50, 6)
     s0 = model3.initial_state(50)
