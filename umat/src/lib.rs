@@ -113,22 +113,27 @@
 //! `umat/benches/umat.rs` times:
 //! - **instructions** (deterministic; `valgrind --tool=callgrind` on
 //!   `examples/overhead.rs`, the 2000-call run minus the 1000-call run):
-//!   `umat_` 5168 a call against 4798 for the native checked update
+//!   `umat_` 5168 a call against 4749 for the native checked update
 //!   [`Model::try_stress_tangent`](mohr_core::plasticity::Model::try_stress_tangent),
-//!   **+7.7 %**. The checks are part of both (about 900 instructions of
-//!   the native one; the unchecked update alone is 3894, and `umat_` is
-//!   +33 % over that). With the harness's copy of the committed `STATEV`
-//!   before each call (105 values, which a solver makes too, elsewhere) a
-//!   loop iteration costs 5401 against 4815, +12 %. The previous version
-//!   cost 6686 against 5536 (+21 %): it copied `STATEV` into a state before
-//!   the update, converted the tangent through a temporary, and the
-//!   native checks were early-exit loops (5557 → 4798 for both).
+//!   **+8.8 %**. The checks are part of both (about 850 instructions of
+//!   the native one, about 540 of the call's, which checks fewer values);
+//!   the unchecked update alone is 3894, and `umat_` is +33 % over that.
+//!   With the harness's copy of the committed `STATEV` before each call
+//!   (105 values, which a solver makes too, elsewhere) a loop iteration
+//!   costs 5401 against 4768, +13 %. The previous version cost 6686 against
+//!   5536 (+21 %): it copied `STATEV` into a state before the update,
+//!   converted the tangent through a temporary, and the native checks were
+//!   early-exit loops (5557 → 4749 for the native update).
 //! - **time** (criterion, `cargo bench -p mohr-umat`, variants alternated
-//!   in one run on an idle 2-core VM; medians): the call with the `STATEV`
-//!   copy in the untimed set-up (`umat-batched`) 531–538 ns against
-//!   511–512 ns for the native update from a fresh copy of the committed
-//!   state (`native-batched`), +4…5 %; with the copy timed (`umat`) 534–536
-//!   ns against 510–517 ns (`native`), +3…5 %.
+//!   in one run; medians): on this shared 2-core VM the medians of one
+//!   variant drifted by up to 70 % between rounds of the same run, so the
+//!   instruction counts are the measure. In the one run whose rounds agreed
+//!   (native 510–517 ns in both), of an intermediate build of this call
+//!   path (its native checks 50 instructions dearer), the call with the
+//!   `STATEV` copy in the untimed set-up (`umat-batched`) took 531–538 ns
+//!   against 511–512 ns for the native update from a fresh copy of the
+//!   committed state (`native-batched`), +4…5 %, and with the copy timed
+//!   (`umat`) 534–536 ns against 510–517 ns (`native`).
 
 #![deny(unsafe_code)]
 
