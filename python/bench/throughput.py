@@ -49,8 +49,9 @@ def main():
     eps = np.random.default_rng(0).uniform(-1e-3, 1e-3, (n, m))
     s0 = model.initial_state(n)
     so, sig, c = np.empty_like(s0), np.empty((n, m)), np.empty((n, m, m))
-    _, _, s1 = model.update(eps, s0)
-    sliding = (model.state_field(s1, "branch") == 1).mean()
+    branch = np.empty((n, model.ndir))
+    model.update_into(eps, s0, np.empty_like(s0), np.empty((n, m)), branch=branch)
+    sliding = (branch == 1).mean()
     model.update_into(eps, s0, so, sig, c)  # warm-up (and the scratch)
     wall = {k: [] for k in ("native checked", "native unchecked", "update_into", "atomic=False", "update")}
     cpu = {k: [] for k in wall}

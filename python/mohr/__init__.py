@@ -8,10 +8,11 @@ their batch material update on NumPy arrays.
     >>> strain = np.zeros((2, model.ntens)); strain[:, 0] = -1e-4
     >>> stress, tangent, state_new = model.update(strain, state)
 
-State layout: a float64 array (n, nstate), nstate = ndir * (5 + dim); one
+State layout: a float64 array (n, nstate), nstate = ndir * (2 + dim); one
 block of columns per variable: [pl_n x ndir][pl_t x ndir*dim][gamma x ndir]
-[dgamma x ndir][opening x ndir][branch x ndir] (branch 0 elastic, 1 sliding,
-2 open). Model.state_field(state, name) is a view of one variable.
+(what the next step reads). Model.state_field(state, name) is a view of one
+variable; Model.update_into(..., branch=b) writes the branch of each
+direction's step (0 elastic, 1 sliding, 2 open) into b (n, ndir).
 """
 
 from ._mohr import Model, Rule, _cpu_seconds, _native_benchmark, drive, homogenize, rules

@@ -49,13 +49,14 @@ class Model:
     """An elasto-plastic microplane model (eqs. 59-68) in dim 2 (plane
     strain, ntens = 3: 11, 22, 12) or dim 3 (ntens = 6).
 
-    State: float64 (n, nstate), C-contiguous, nstate = ndir * (5 + dim); one
+    State: float64 (n, nstate), C-contiguous, nstate = ndir * (2 + dim); one
     block of columns per variable, in this order:
-    ``[pl_n x ndir][pl_t x ndir*dim][gamma x ndir][dgamma x ndir]
-    [opening x ndir][branch x ndir]`` (plastic normal / tangential strain,
-    pl_t direction-major; accumulated plastic multiplier, its last
-    increment, opening g >= 0, branch 0 elastic / 1 sliding / 2 open).
-    Use ``state_field`` rather than hard-coding the columns.
+    ``[pl_n x ndir][pl_t x ndir*dim][gamma x ndir]`` (plastic normal /
+    tangential strain, pl_t direction-major; accumulated plastic
+    multiplier): what the next step reads. The branch of a step is an
+    output of ``update_into`` (``branch=``); its increment of gamma is
+    gamma out minus gamma in. Use ``state_field`` rather than hard-coding
+    the columns.
     """
 
     @staticmethod
@@ -96,7 +97,7 @@ class Model:
     def state_field(
         self,
         state: FloatArray,
-        name: Literal["pl_n", "pl_t", "gamma", "dgamma", "opening", "branch"],
+        name: Literal["pl_n", "pl_t", "gamma"],
     ) -> FloatArray:
         """A view (no copy) of one variable of ``state`` (n, nstate):
         (n, ndir), or (n, ndir, dim) for ``"pl_t"``."""
@@ -110,12 +111,15 @@ class Model:
         stress: FloatArray,
         tangent: Optional[FloatArray] = None,
         *,
+        branch: Optional[FloatArray] = None,
         notation: Notation = "mandel",
         atomic: bool = True,
     ) -> None:
         """strain (n, ntens) total strain, state_in (n, nstate) committed
         (never written); writes state_out (n, nstate), stress (n, ntens),
-        tangent (n, ntens, ntens) if given (row = stress component).
+        tangent (n, ntens, ntens) if given (row = stress component),
+        branch (n, ndir) if given: each direction's branch in the step
+        (0 elastic, 1 sliding, 2 open).
         All float64 C-contiguous. On any error nothing is written: a first
         pass checks the inputs and bounds them so that no step can overflow
         (Lambda^16 B^2 <= 2^-40 f64::MAX, Lambda the model's scale, B the

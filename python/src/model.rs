@@ -1,17 +1,21 @@
 //! `mohr.Model`: the homogenized elasto-plastic microplane model (eqs. 59–68)
 //! in $D = 2$ or $3$, its sizes and the layout of its state in NumPy.
 //!
-//! **State layout.** The state of one material point is a row of
-//! `nstate = ndir·(5 + D)` floats, one contiguous block per variable (the
-//! structure of arrays of [`State`], so that each is one slice copy):
-//! `[pl_n × ndir][pl_t × ndir·D][gamma × ndir][dgamma × ndir][opening × ndir][branch × ndir]`,
-//! i.e. $e^{pl}_N$, $\mathbf e^{pl}_T$ (direction-major: the $D$ floats of
-//! direction 0, then direction 1, …), $\gamma$, $\Delta\gamma$, $g$ and the
-//! branch (plastic normal and tangential strains, eqs. 48, 59; the
-//! accumulated plastic multiplier and its last increment; the opening
-//! $g \ge 0$; the branch of the last step, 0 elastic, 1 sliding, 2 open). A
-//! state of `n` points is an `(n, nstate)` C-contiguous float64 array;
-//! `Model.state_field` returns a NumPy view of one variable.
+//! **State layout.** The state of one material point is what the next step
+//! reads ([`mohr_core::plasticity::Committed`]): a row of
+//! `nstate = ndir·(2 + D)` floats, one contiguous block per variable,
+//! `[pl_n × ndir][pl_t × ndir·D][gamma × ndir]`, i.e. $e^{pl}_N$,
+//! $\mathbf e^{pl}_T$ (direction-major: the $D$ floats of direction 0, then
+//! direction 1, …) and $\gamma$ (the plastic normal and tangential strains,
+//! eqs. 48, 59, and the accumulated plastic multiplier), as a UMAT's
+//! `STATEV` holds them. A state of `n` points is an `(n, nstate)`
+//! C-contiguous float64 array; `Model.state_field` returns a NumPy view of
+//! one variable. The branch of each direction's last step (0 elastic, 1
+//! sliding, 2 open) is an output of a step, not state: `Model.update_into`
+//! writes it into an optional `branch` array `(n, ndir)`; the increment
+//! $\Delta\gamma$ is `gamma` out minus `gamma` in. (Rows of 8 floats per
+//! direction that also held $\Delta\gamma$, the opening and the branch made
+//! the update read and write 60 % more memory for nothing it needs.)
 
 use crate::errors;
 use crate::rules::find;
@@ -41,14 +45,14 @@ pub enum AnyModel {
 }
 
 /// Floats of state per direction in $D$ dimensions: $e^{pl}_N$, $\mathbf e^{pl}_T$,
-/// $\gamma$, $\Delta\gamma$, $g$, branch.
+/// $\gamma$.
 pub const fn stride(d: usize) -> usize {
-    5 + d
+    2 + d
 }
 
 /// The variables of the state in the order of their blocks in a row, each
 /// with its floats per direction (1, or $D$ for `pl_t`).
-pub const FIELDS: [&str; 6] = ["pl_n", "pl_t", "gamma", "dgamma", "opening", "branch"];
+pub const FIELDS: [&str; 3] = ["pl_n", "pl_t", "gamma"];
 
 /// The block of variable `name` in a row of `ndir` directions in $D$
 /// dimensions: its first column and its floats per direction; `None` for
@@ -59,12 +63,12 @@ pub fn field(name: &str, ndir: usize, d: usize) -> Option<(usize, usize)> {
     let start = match k {
         0 => 0,
         1 => ndir,
-        _ => ndir * (d + k - 1),
+        _ => ndir * (d + 1),
     };
     Some((start, width))
 }
 
-/// The branch code stored in the state (0 elastic, 1 sliding, 2 open).
+/// The branch code written into `update_into`'s `branch` (0 elastic, 1 sliding, 2 open).
 pub fn branch_code(b: Branch) -> f64 {
     match b {
         Branch::Elastic => 0.0,
@@ -73,37 +77,16 @@ pub fn branch_code(b: Branch) -> f64 {
     }
 }
 
-/// The branch of a stored code, if it is one.
-pub fn branch_of(code: f64) -> Option<Branch> {
-    if code == 0.0 {
-        Some(Branch::Elastic)
-    } else if code == 1.0 {
-        Some(Branch::Sliding)
-    } else if code == 2.0 {
-        Some(Branch::Open)
-    } else {
-        None
-    }
-}
-
-/// Writes `state` into one row of the layout of the [module docs](self).
+/// Writes the committed variables of `state` into one row of the layout
+/// of the [module docs](self): three slice copies.
 pub fn store<const D: usize>(state: &State<D>, row: &mut [f64]) {
     let n = state.len();
     let (pn, rest) = row.split_at_mut(n);
-    let (pt, rest) = rest.split_at_mut(n * D);
-    let (g, rest) = rest.split_at_mut(n);
-    let (dg, rest) = rest.split_at_mut(n);
-    let (op, br) = rest.split_at_mut(n);
-    // pl_t as the one slice of nD floats it is in memory: one copy.
+    let (pt, g) = rest.split_at_mut(n * D);
     let committed = state.committed();
     pn.copy_from_slice(committed.pl_n());
     pt.copy_from_slice(committed.pl_t());
     g.copy_from_slice(committed.gamma());
-    dg.copy_from_slice(&state.dgamma);
-    op.copy_from_slice(&state.opening);
-    for (out, b) in br.iter_mut().zip(&state.branch) {
-        *out = branch_code(*b);
-    }
 }
 
 /// What is wrong with a stored state: the offending column and value.
@@ -116,64 +99,40 @@ pub struct BadState {
     pub what: &'static str,
 }
 
-/// Checks one row of `n` directions in the layout of the [module docs](self):
-/// every float finite and every branch code 0, 1 or 2 (one branch-free
-/// pass over the row; the column only on failure).
-pub fn check<const D: usize>(row: &[f64], n: usize) -> Result<(), BadState> {
-    if !all_finite(row) {
-        let column = row.iter().position(|x| !x.is_finite()).unwrap_or(0);
-        return Err(BadState {
-            column,
-            value: row[column],
-            what: "a variable that must be finite",
-        });
+/// Checks one row in the layout of the [module docs](self): every float
+/// finite (one branch-free pass; the column only on failure).
+pub fn check(row: &[f64]) -> Result<(), BadState> {
+    if all_finite(row) {
+        return Ok(());
     }
-    let codes = n * (D + 4);
-    if !row[codes..]
-        .iter()
-        .fold(true, |ok, &c| ok & branch_of(c).is_some())
-    {
-        let c = row[codes..]
-            .iter()
-            .position(|&c| branch_of(c).is_none())
-            .unwrap_or(0);
-        return Err(BadState {
-            column: codes + c,
-            value: row[codes + c],
-            what: "a branch code (0 elastic, 1 sliding, 2 open)",
-        });
-    }
-    Ok(())
+    let column = row.iter().position(|x| !x.is_finite()).unwrap_or(0);
+    Err(BadState {
+        column,
+        value: row[column],
+        what: "a variable that must be finite",
+    })
 }
 
-/// The committed variables of one row of `n` directions (its first three
-/// blocks), borrowed: what the update reads ([`Committed`]).
+/// The committed variables of one row of `n` directions, borrowed: what
+/// the update reads ([`Committed`]).
 pub fn committed<const D: usize>(row: &[f64], n: usize) -> Committed<'_, D> {
     let (pl_n, rest) = row.split_at(n);
-    let (pl_t, rest) = rest.split_at(n * D);
-    Committed::new(pl_n, pl_t, &rest[..n]).expect("a row of n (5 + D) floats")
+    let (pl_t, gamma) = rest.split_at(n * D);
+    Committed::new(pl_n, pl_t, gamma).expect("a row of n (2 + D) floats")
 }
 
-/// Reads one row of the layout of the [module docs](self) into `state`,
-/// refusing what [`check`] refuses.
+/// Reads one row of the layout of the [module docs](self) into `state`
+/// (its other variables left as they are), refusing what [`check`] refuses.
 pub fn load<const D: usize>(row: &[f64], state: &mut State<D>) -> Result<(), BadState> {
+    check(row)?;
     let n = state.len();
-    check::<D>(row, n)?;
     let (pn, rest) = row.split_at(n);
-    let (pt, rest) = rest.split_at(n * D);
-    let (g, rest) = rest.split_at(n);
-    let (dg, rest) = rest.split_at(n);
-    let (op, br) = rest.split_at(n);
-    for (b, code) in state.branch.iter_mut().zip(br) {
-        *b = branch_of(*code).unwrap_or(Branch::Elastic);
-    }
+    let (pt, g) = rest.split_at(n * D);
     state.pl_n.copy_from_slice(pn);
     for (t, v) in state.pl_t.iter_mut().zip(pt.chunks_exact(D)) {
         t.as_mut_slice().copy_from_slice(v);
     }
     state.gamma.copy_from_slice(g);
-    state.dgamma.copy_from_slice(dg);
-    state.opening.copy_from_slice(op);
     Ok(())
 }
 
@@ -221,9 +180,8 @@ where
 /// $D = 2$ (plane strain, 3 components) or $D = 3$ (6 components).
 ///
 /// The state of `n` points is an `(n, nstate)` float64 array, one block of
-/// columns per variable: `[pl_n × ndir][pl_t × ndir·D][gamma × ndir]
-/// [dgamma × ndir][opening × ndir][branch × ndir]` (branch 0 elastic, 1
-/// sliding, 2 open); `state_field` gives a view of one.
+/// columns per variable: `[pl_n × ndir][pl_t × ndir·D][gamma × ndir]`;
+/// `state_field` gives a view of one.
 #[pyclass(module = "mohr._mohr", name = "Model", frozen)]
 pub struct PyModel {
     /// The model.
@@ -393,8 +351,8 @@ impl PyModel {
     }
 
     /// A NumPy view (no copy; writing it writes `state`) of the variable
-    /// `name` of a state `(n, nstate)`: `"pl_n"`, `"gamma"`, `"dgamma"`,
-    /// `"opening"`, `"branch"` as `(n, ndir)`, `"pl_t"` as `(n, ndir, dim)`,
+    /// `name` of a state `(n, nstate)`: `"pl_n"`, `"gamma"` as `(n, ndir)`,
+    /// `"pl_t"` as `(n, ndir, dim)`,
     /// so that scripts do not hard-code the layout of the [module docs](self).
     fn state_field<'py>(
         &self,
@@ -434,8 +392,8 @@ impl PyModel {
         }
     }
 
-    /// The virgin state of `n` points: an `(n, nstate)` float64 array, every
-    /// plastic variable zero, every branch elastic.
+    /// The virgin state of `n` points: an `(n, nstate)` float64 array of
+    /// zeros (no plastic strain, $\gamma = 0$).
     fn initial_state<'py>(&self, py: Python<'py>, n: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let row = match &self.inner {
             AnyModel::Two(m) => virgin(m),

@@ -14,7 +14,9 @@
 
 use crate::arrays::{checked, data, data_mut, read, write};
 use crate::errors;
-use crate::model::{AnyModel, PyModel, branch_of, check, committed, load, notation, store, stride};
+use crate::model::{
+    AnyModel, PyModel, branch_code, check, committed, load, notation, store, stride,
+};
 use mohr_core::plasticity::{Model, State, all_finite};
 use mohr_core::tensor::mandel::{Dim, MandelDim, MandelMatrix, MandelVector};
 use mohr_core::tensor::notation::Notation;
@@ -33,6 +35,8 @@ pub struct Outputs<'a> {
     pub stress: &'a mut [f64],
     /// `(n, ntens, ntens)`, or none when the tangent is not wanted.
     pub tangent: Option<&'a mut [f64]>,
+    /// `(n, ndir)` branch codes of the step, or none when not wanted.
+    pub branch: Option<&'a mut [f64]>,
     /// Whether [`within_bound`] held for every input of the call, so that
     /// the rows are read in place and the unchecked update runs ([`point`]).
     pub proven: bool,
@@ -57,8 +61,8 @@ type Updated<'py> = (
 type Scratch<const D: usize, const M: usize> = (State<D>, MandelMatrix<M>);
 
 /// The update of point `i`: strain row `e` (in `notation`), state row
-/// `from`; writes the rows `to`, `sigma` and, if given, `c`. An error is
-/// `(i, message)`.
+/// `from`; writes the rows `to`, `sigma` and, if given, `c` and the branch
+/// codes `br` ([`branch_code`]). An error is `(i, message)`.
 ///
 /// The committed variables are read in place from the row
 /// ([`mohr_core::plasticity::Committed`]). With `proven` ([`within_bound`]
@@ -80,6 +84,7 @@ fn point<const D: usize, const M: usize>(
     to: &mut [f64],
     sigma: &mut [f64],
     c: Option<&mut [f64]>,
+    br: Option<&mut [f64]>,
 ) -> Result<(), (usize, String)>
 where
     Dim<D>: MandelDim<M>,
@@ -97,7 +102,7 @@ where
     };
     let n = model.len();
     if !proven {
-        check::<D>(from, n).map_err(|b| {
+        check(from).map_err(|b| {
             (
                 i,
                 format!(
@@ -150,6 +155,11 @@ where
         sigma.copy_from_slice(&notation.stress_from_mandel::<D, M>(&s));
     }
     store(new, to);
+    if let Some(br) = br {
+        for (out, b) in br.iter_mut().zip(&new.branch) {
+            *out = branch_code(*b);
+        }
+    }
     Ok(())
 }
 
@@ -158,11 +168,10 @@ const AHEAD: usize = 4;
 
 /// One float of every cache line of row `i + AHEAD` of `state_in` (if there
 /// is one), read now so that the row is on its way from memory while point
-/// `i` is updated: the hardware prefetcher did not keep up with rows of
-/// 1344 bytes read about one per microsecond (10⁵ points × 21 directions:
-/// `python/bench/throughput.py` wall ratio to native 0.87–0.90 without,
-/// 0.90–0.91 with, alternated). A plain load (`black_box` keeps it), no
-/// `unsafe` prefetch intrinsic.
+/// `i` is updated (measured with rows of 1344 bytes, before the state held
+/// only what the update reads: `python/bench/throughput.py` wall ratio to
+/// native 0.87–0.90 without, 0.90–0.91 with, alternated). A plain load
+/// (`black_box` keeps it), no `unsafe` prefetch intrinsic.
 #[inline(always)]
 fn read_ahead(state_in: &[f64], nstate: usize, i: usize) {
     let start = (i + AHEAD) * nstate;
@@ -183,34 +192,68 @@ pub fn run<const D: usize, const M: usize>(
 where
     Dim<D>: MandelDim<M>,
 {
+    let n = strain.len() / M;
+    let (ndir, proven) = (model.len(), out.proven);
+    let first = rows_of(
+        model,
+        notation,
+        proven,
+        strain,
+        state_in,
+        out.state,
+        out.stress,
+        per_point(out.tangent, M * M, n),
+        per_point(out.branch, ndir, n),
+    );
+    first.map_or(Ok(()), |(_, message)| Err(message))
+}
+
+/// The rows of `width` floats of `x`, one per point, or `None` for each of
+/// the `n` points (an indexed iterator either way).
+fn per_point(
+    x: Option<&mut [f64]>,
+    width: usize,
+    n: usize,
+) -> impl IndexedParallelIterator<Item = Option<&mut [f64]>> {
+    match x {
+        Some(x) => rayon::iter::Either::Left(x.par_chunks_mut(width).map(Some)),
+        None => rayon::iter::Either::Right((0..n).into_par_iter().map(|_| None)),
+    }
+}
+
+/// [`run`] over the rows, the tangent and branch rows given per point (or
+/// none): the error of the lowest point that failed.
+#[allow(clippy::too_many_arguments)]
+fn rows_of<'a, const D: usize, const M: usize>(
+    model: &Model<D, M>,
+    notation: Notation,
+    proven: bool,
+    strain: &[f64],
+    state_in: &[f64],
+    state: &mut [f64],
+    stress: &mut [f64],
+    tangent: impl IndexedParallelIterator<Item = Option<&'a mut [f64]>>,
+    branch: impl IndexedParallelIterator<Item = Option<&'a mut [f64]>>,
+) -> Option<(usize, String)>
+where
+    Dim<D>: MandelDim<M>,
+{
     let nstate = model.len() * stride(D);
-    let proven = out.proven;
     let init = || -> Scratch<D, M> { (State::new(model.len()), MandelMatrix::<M>::zeros()) };
-    let rows = strain
+    strain
         .par_chunks(M)
         .zip(state_in.par_chunks(nstate))
-        .zip(out.state.par_chunks_mut(nstate))
-        .zip(out.stress.par_chunks_mut(M));
-    let first = match out.tangent {
-        Some(t) => rows
-            .zip(t.par_chunks_mut(M * M))
-            .enumerate()
-            .map_init(init, |scr, (i, ((((e, f), to), s), c))| {
-                read_ahead(state_in, nstate, i);
-                point(model, notation, i, e, f, scr, proven, to, s, Some(c))
-            })
-            .filter_map(Result::err)
-            .min_by_key(|e| e.0),
-        None => rows
-            .enumerate()
-            .map_init(init, |scr, (i, (((e, f), to), s))| {
-                read_ahead(state_in, nstate, i);
-                point(model, notation, i, e, f, scr, proven, to, s, None)
-            })
-            .filter_map(Result::err)
-            .min_by_key(|e| e.0),
-    };
-    first.map_or(Ok(()), |(_, message)| Err(message))
+        .zip(state.par_chunks_mut(nstate))
+        .zip(stress.par_chunks_mut(M))
+        .zip(tangent)
+        .zip(branch)
+        .enumerate()
+        .map_init(init, |scr, (i, (((((e, f), to), s), c), br))| {
+            read_ahead(state_in, nstate, i);
+            point(model, notation, i, e, f, scr, proven, to, s, c, br)
+        })
+        .filter_map(Result::err)
+        .min_by_key(|e| e.0)
 }
 
 /// The scale $\Lambda \ge 1$ of `model`: the largest of 1, of every constant
@@ -245,9 +288,9 @@ where
 }
 
 /// Whether no step of a call can overflow, so that the outputs may be
-/// written directly: every strain and state float is finite, every branch
-/// code valid (what [`load`] and [`Model::try_stress_tangent`] refuse
-/// before a step), and with $B = \max(1, \max|\varepsilon|, \max|x|)$ over
+/// written directly: every strain and state float is finite (what
+/// [`check`] and [`Model::try_stress_tangent_from`] refuse before a step),
+/// and with $B = \max(1, \max|\varepsilon|, \max|x|)$ over
 /// the strains and the state floats,
 /// $$\Lambda^{16}B^2 \le 2^{-40}\,\mathrm{f64::MAX}.$$
 ///
@@ -268,7 +311,7 @@ where
 /// with margins of $2^{22}$ or more for rounding. For E = 30000 this admits
 /// inputs up to about $10^{100}$ (`test_errors.py` runs strains of
 /// $10^{90}$); calls outside the bound take the scratch path.
-fn within_bound(lambda: f64, strain: &[f64], state: &[f64], nstate: usize, ndir: usize) -> bool {
+fn within_bound(lambda: f64, strain: &[f64], state: &[f64]) -> bool {
     const LIMIT: f64 = f64::MAX / (1_u64 << 40) as f64;
     let l16 = lambda.powi(16);
     if l16.is_nan() || l16 > LIMIT {
@@ -276,18 +319,9 @@ fn within_bound(lambda: f64, strain: &[f64], state: &[f64], nstate: usize, ndir:
     }
     // B ≤ √(LIMIT/Λ¹⁶) (≥ 1); a NaN or infinity fails the comparison.
     let max_b = (LIMIT / l16).sqrt();
-    // Branch-free folds (vectorized), over blocks of 256 rows per task.
+    // Branch-free folds (vectorized), over blocks of 2¹⁴ floats per task.
     let small = |v: &[f64]| v.iter().fold(true, |ok, x| ok & (x.abs() <= max_b));
-    let codes = |row: &[f64]| {
-        row[nstate - ndir..]
-            .iter()
-            .fold(true, |ok, &c| ok & branch_of(c).is_some())
-    };
-    strain.par_chunks(1 << 14).all(small)
-        && state.par_chunks(nstate * 256).all(|rows| {
-            rows.chunks_exact(nstate)
-                .fold(true, |ok, row| ok & small(row) & codes(row))
-        })
+    strain.par_chunks(1 << 14).all(small) && state.par_chunks(1 << 14).all(small)
 }
 
 /// `dst = src`, in parallel chunks.
@@ -357,9 +391,10 @@ impl PyModel {
     /// `(n, ntens)` total strains in `notation`, from the committed
     /// `state_in` `(n, nstate)` (never written); writes `state_out`
     /// `(n, nstate)`, `stress` `(n, ntens)` and, if given, `tangent`
-    /// `(n, ntens, ntens)` (row = stress component). On any error nothing is
-    /// written: a first pass checks every strain and state float and branch
-    /// code and bounds their magnitude so that no step can overflow (the
+    /// `(n, ntens, ntens)` (row = stress component) and, if given, `branch`
+    /// `(n, ndir)`: the branch of each direction's step (0 elastic, 1
+    /// sliding, 2 open). On any error nothing is written: a first pass
+    /// checks every strain and state float and bounds their magnitude so that no step can overflow (the
     /// bound of `within_bound`: $\Lambda^{16}B^2 \le 2^{-40}\,$f64::MAX, which
     /// every practical call meets); the points are then updated directly
     /// into the outputs. A call outside the bound (or with an invalid input,
@@ -370,13 +405,11 @@ impl PyModel {
     /// exception can accept. Either way the committed variables are read
     /// in place from the rows; within the bound the unchecked update runs
     /// (the bound excludes what the checks refuse), else the checked one.
-    /// The first pass reads the state once more (134 MB for 10⁵ points × 21
-    /// directions, 6–8 ms at this machine's 17–22 GB/s): the price of
-    /// writing nothing on error. `python/bench/throughput.py` (throughput
-    /// ratio to the native checked loop, paired per repetition, medians of
-    /// 21 repetitions, two runs on a shared 2-core VM): 0.83–0.90 for the
-    /// default, 0.87–0.91 for `atomic=False`.
-    #[pyo3(signature = (strain, state_in, state_out, stress, tangent = None, *, notation = "mandel", atomic = true))]
+    /// The first pass reads the state once more (84 MB for 10⁵ points × 21
+    /// directions): the price of writing nothing on error.
+    /// `python/bench/throughput.py` gives the throughput against the native
+    /// checked loop (python/README.md).
+    #[pyo3(signature = (strain, state_in, state_out, stress, tangent = None, *, branch = None, notation = "mandel", atomic = true))]
     #[allow(clippy::too_many_arguments)]
     fn update_into(
         &self,
@@ -386,6 +419,7 @@ impl PyModel {
         state_out: &Bound<'_, PyAny>,
         stress: &Bound<'_, PyAny>,
         tangent: Option<&Bound<'_, PyAny>>,
+        branch: Option<&Bound<'_, PyAny>>,
         notation: &str,
         atomic: bool,
     ) -> PyResult<()> {
@@ -410,22 +444,27 @@ impl PyModel {
                 checked("tangent", t, &[n, m, m], &text)
             })
             .transpose()?;
+        let nd = self.ndir();
+        let branch = branch
+            .map(|b| checked("branch", b, &[n, nd], &format!("(n, ndir) = ({n}, {nd})")))
+            .transpose()?;
         let mut state_out = write("state_out", state_out)?;
         let mut stress = write("stress", stress)?;
         let mut tangent = tangent.map(|t| write("tangent", t)).transpose()?;
+        let mut branch = branch.map(|b| write("branch", b)).transpose()?;
         let (state_out, stress) = (data_mut(&mut state_out)?, data_mut(&mut stress)?);
         let tangent = tangent.as_mut().map(data_mut).transpose()?;
+        let branch = branch.as_mut().map(data_mut).transpose()?;
         let (strain, state_in) = (data(&strain)?, data(&state_in)?);
         // Direct when nothing can fail once the first row is written
         // (`within_bound`); else into scratch.
-        let (nstate, ndir) = (self.nstate(), self.ndir());
-        let within =
-            atomic && py.detach(|| within_bound(self.scale(), strain, state_in, nstate, ndir));
+        let within = atomic && py.detach(|| within_bound(self.scale(), strain, state_in));
         if within || !atomic {
             let out = Outputs {
                 state: state_out,
                 stress,
                 tangent,
+                branch,
                 proven: within,
             };
             return self
@@ -436,22 +475,25 @@ impl PyModel {
         // only when every point succeeded: nothing is written on error.
         let (ls, lt) = (state_out.len(), stress.len());
         let lc = tangent.as_ref().map_or(0, |t| t.len());
+        let lb = branch.as_ref().map_or(0, |b| b.len());
         let mut kept = self.scratch.try_lock().ok();
         let mut own = Vec::new();
         let buffer = match kept.as_deref_mut() {
             Some(v) => v,
             None => &mut own,
         };
-        if buffer.len() < ls + lt + lc {
-            buffer.resize(ls + lt + lc, 0.0);
+        if buffer.len() < ls + lt + lc + lb {
+            buffer.resize(ls + lt + lc + lb, 0.0);
         }
         let (s_state, rest) = buffer.split_at_mut(ls);
         let (s_stress, rest) = rest.split_at_mut(lt);
-        let s_tangent = &mut rest[..lc];
+        let (s_tangent, rest) = rest.split_at_mut(lc);
+        let s_branch = &mut rest[..lb];
         let out = Outputs {
             state: s_state,
             stress: s_stress,
             tangent: tangent.is_some().then_some(&mut *s_tangent),
+            branch: branch.is_some().then_some(&mut *s_branch),
             proven: false,
         };
         self.dispatch(py, notation, strain, state_in, out)
@@ -461,6 +503,9 @@ impl PyModel {
             copy(stress, s_stress);
             if let Some(t) = tangent {
                 copy(t, s_tangent);
+            }
+            if let Some(b) = branch {
+                copy(b, s_branch);
             }
         });
         Ok(())
@@ -490,6 +535,7 @@ impl PyModel {
                 state: data_mut(&mut so)?,
                 stress: data_mut(&mut s)?,
                 tangent: t.as_mut().map(data_mut).transpose()?,
+                branch: None,
                 proven: false,
             };
             // Fresh arrays: written directly, dropped on error.

@@ -137,8 +137,8 @@ def test_the_lowest_failing_point_is_named(model3, good):
 
 @pytest.mark.parametrize(
     "col, value, words",
-    # columns 147.. are the branch block (21 directions x 7 floats before it)
-    [(147, 3.0, "branch code"), (150, 0.5, "branch code"), (0, np.nan, "must be finite"), (9, np.inf, "must be finite")],
+    # columns: pl_n 0..20, pl_t 21..83, gamma 84..104 (21 directions)
+    [(0, np.nan, "must be finite"), (9, np.inf, "must be finite"), (50, -np.inf, "must be finite"), (104, np.nan, "must be finite")],
 )
 def test_bad_state_values_refused(model3, good, col, value, words):
     eps, s0 = good
@@ -256,3 +256,27 @@ def test_a_model_outside_the_bound_still_writes_nothing_on_error(good):
     with pytest.raises(ValueError, match="overflows"):
         soft.update_into(bad, s0, *out)
     assert untouched(out)
+
+
+def test_branch_output_checked_and_written_only_on_success(model3, good):
+    """The optional branch output (n, ndir): refused with the shape it needs,
+    untouched on an error like every output, and on the scratch path (a
+    model outside the bound) the same codes as on the direct path."""
+    eps, s0 = good
+    out = outputs(model3)
+    with pytest.raises(ValueError, match=r"branch has shape .* \(n, ndir\) = \(%d, 21\)" % N):
+        model3.update_into(eps, s0, *out, branch=np.zeros((N, 20)))
+    br = np.full((N, model3.ndir), 7.0)
+    bad = eps.copy()
+    bad[2, 1] = np.nan
+    with pytest.raises(ValueError, match=r"strain\[2\]"):
+        model3.update_into(bad, s0, *out, branch=br)
+    assert untouched(out) and untouched([br])
+    model3.update_into(eps, s0, *out, branch=br)
+    assert set(np.unique(br)) <= {0.0, 1.0, 2.0} and (br == 1.0).any()
+    soft = mohr.Model.isotropic(dim=3, E=1e20, nu=0.2, phi=30.0, Y=1.0, H=100.0)
+    a, b = np.full((N, 21), 7.0), np.full((N, 21), 7.0)
+    big = eps * 1e15
+    soft.update_into(big, s0, *outputs(soft), branch=a)
+    soft.update_into(big, s0, *outputs(soft), branch=b, atomic=False)
+    assert np.array_equal(a, b) and (a == 1.0).any()

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 import mohr
+from conftest import step
 
 EPS = np.finfo(float).eps
 
@@ -31,20 +32,16 @@ def test_tangent_is_the_derivative(kw, notation):
     n = 40
     eps = rng.uniform(-2e-3, 2e-3, (n, m))
     s0 = model.initial_state(n)
-    sig, c, s1 = model.update(eps, s0, notation=notation)
-    branches = model.state_field(s1, "branch")
+    sig, c, s1, branches = step(model, eps, s0, notation=notation)
     assert (branches == 1).any(), "some points must slide"
     h = 1e-9
     checked = 0
     for b in range(m):
         de = np.zeros(m)
         de[b] = h
-        sp, _, stp = model.update(np.ascontiguousarray(eps + de), s0, notation=notation)
-        sm, _, stm = model.update(np.ascontiguousarray(eps - de), s0, notation=notation)
-        same = (
-            (model.state_field(stp, "branch") == branches).all(axis=1)
-            & (model.state_field(stm, "branch") == branches).all(axis=1)
-        )
+        sp, _, _, bp = step(model, np.ascontiguousarray(eps + de), s0, notation=notation)
+        sm, _, _, bm = step(model, np.ascontiguousarray(eps - de), s0, notation=notation)
+        same = (bp == branches).all(axis=1) & (bm == branches).all(axis=1)
         fd = (sp - sm) / (2 * h)
         for i in np.nonzero(same)[0]:
             scale = np.abs(c[i]).max()

@@ -4,14 +4,14 @@ import numpy as np
 import pytest
 
 import mohr
-from conftest import strains
+from conftest import step, strains
 
 
 def test_sizes_and_initial_state(model3, model2):
     assert (model3.dim, model3.ntens, model3.ndir) == (3, 6, 21)
-    assert model3.nstate == 21 * 8
+    assert model3.nstate == 21 * 5
     assert (model2.dim, model2.ntens, model2.ndir) == (2, 3, 16)
-    assert model2.nstate == 16 * 7
+    assert model2.nstate == 16 * 4
     s = model3.initial_state(4)
     assert s.shape == (4, model3.nstate) and s.dtype == np.float64
     assert s.flags["C_CONTIGUOUS"] and not s.any()
@@ -35,9 +35,12 @@ def test_update_into_matches_update(fixture, request):
     assert np.array_equal(out_c, tangent)
     assert not s0.any(), "state_in is never written"
     # plastic points exist (the strains reach the yield surface), branch codes valid
-    branch = model.state_field(s1, "branch")
+    _, _, s1b, branch = step(model, eps, s0)
+    assert np.array_equal(s1b, s1)
     assert set(np.unique(branch)) <= {0.0, 1.0, 2.0}
-    assert (branch > 0).any()
+    assert (branch == 1).any() and (branch == 0).any()
+    # a direction slid or opened exactly where its gamma grew
+    assert np.array_equal(branch > 0, model.state_field(s1, "gamma") > 0)
 
 
 @pytest.mark.parametrize("fixture, notation", [("model2", "mandel"), ("model3", "mandel"), ("model3", "abaqus")])
@@ -51,8 +54,8 @@ def test_the_three_paths_give_the_same_bits_from_a_plastic_state(fixture, notati
     model = request.getfixturevalue(fixture)
     n, m = 301, model.ntens
     eps = strains(n, m, scale=2e-3, seed=5)
-    _, _, s1 = model.update(0.5 * eps, model.initial_state(n), notation=notation)
-    assert (model.state_field(s1, "branch") > 0).any(), "a plastic committed state"
+    _, _, s1, b1 = step(model, 0.5 * eps, model.initial_state(n), notation=notation)
+    assert (b1 > 0).any(), "a plastic committed state"
     stress, tangent, s2 = model.update(eps, s1, notation=notation)
     stress_only, none, s2b = model.update(eps, s1, notation=notation, tangent=False)
     assert none is None and np.array_equal(stress_only, stress) and np.array_equal(s2b, s2)
@@ -120,9 +123,8 @@ def test_state_carries_the_plastic_strain(model3):
     eps = np.zeros((1, 6))
     eps[0, 5] = 5e-3  # large shear: sliding
     s0 = model3.initial_state(1)
-    _, _, s1 = model3.update(eps, s0)
-    branch = model3.state_field(s1, "branch")[0]
-    assert (branch == 1.0).any()
+    _, _, s1, branch = step(model3, eps, s0)
+    assert (branch[0] == 1.0).any()
     zero = np.zeros((1, 6))
     sig_virgin, _, _ = model3.update(zero, s0)
     sig_back, _, _ = model3.update(zero, s1)
@@ -139,7 +141,7 @@ def test_state_field_views_cover_the_row_in_blocks(fixture, request):
     n, nd, d = 5, model.ndir, model.dim
     s = np.arange(n * model.nstate, dtype=np.float64).reshape(n, model.nstate)
     start = 0
-    for name, width in [("pl_n", 1), ("pl_t", d), ("gamma", 1), ("dgamma", 1), ("opening", 1), ("branch", 1)]:
+    for name, width in [("pl_n", 1), ("pl_t", d), ("gamma", 1)]:
         f = model.state_field(s, name)
         assert f.shape == ((n, nd) if width == 1 else (n, nd, d))
         assert np.shares_memory(f, s)
@@ -160,11 +162,11 @@ def test_plastic_state_lands_in_its_fields(model3):
     branch says sliding, a zero gamma where it says elastic."""
     eps = np.zeros((1, 6))
     eps[0, 5] = 5e-3
-    _, _, s1 = model3.update(eps, model3.initial_state(1))
-    sliding = model3.state_field(s1, "branch")[0] == 1.0
+    _, _, s1, branch = step(model3, eps, model3.initial_state(1))
+    sliding = branch[0] == 1.0
     gamma = model3.state_field(s1, "gamma")[0]
     pl_t = model3.state_field(s1, "pl_t")[0]
     assert sliding.any()
-    elastic = model3.state_field(s1, "branch")[0] == 0.0
+    elastic = branch[0] == 0.0
     assert (gamma[sliding] > 0).all() and (gamma[elastic] == 0).all()
     assert (np.abs(pl_t[sliding]).max(axis=1) > 0).all()
