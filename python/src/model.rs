@@ -344,7 +344,7 @@ impl PyModel {
         self.ndir()
     }
 
-    /// Floats of state per point, `ndir·(5 + dim)`.
+    /// Floats of state per point, `ndir·(2 + dim)`.
     #[getter(nstate)]
     fn py_nstate(&self) -> usize {
         self.nstate()
