@@ -126,9 +126,8 @@ class Model:
         largest input magnitude; e.g. B up to ~1e100 for E = 3e4), then the
         outputs are written directly; calls outside the bound go into the
         model's scratch, copied over on success. atomic=False skips the
-        first pass (which reads the state once more, about 10 % of the
-        call's time); an error may then leave the outputs partly written
-        (state_in never is).
+        first pass (which reads the state once more); an error may then
+        leave the outputs partly written (state_in never is).
         notation: "mandel" (11,22,33,23,13,12, sqrt2 on shears), "abaqus"
         (11,22,33,12,13,23, engineering shears) or "kratos" (11,22,33,12,23,13)."""
     def update(

@@ -14,8 +14,9 @@
 //! sliding, 2 open) is an output of a step, not state: `Model.update_into`
 //! writes it into an optional `branch` array `(n, ndir)`; the increment
 //! $\Delta\gamma$ is `gamma` out minus `gamma` in. (Rows of 8 floats per
-//! direction that also held $\Delta\gamma$, the opening and the branch made
-//! the update read and write 60 % more memory for nothing it needs.)
+//! direction, 7 in 2-D, that also held $\Delta\gamma$, the opening and the branch made
+//! the update read and write 60 % more memory in 3-D, 75 % in 2-D, for
+//! nothing it needs.)
 
 use crate::errors;
 use crate::rules::find;

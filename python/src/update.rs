@@ -170,7 +170,8 @@ const AHEAD: usize = 4;
 /// is one), read now so that the row is on its way from memory while point
 /// `i` is updated (measured with rows of 1344 bytes, before the state held
 /// only what the update reads: `python/bench/throughput.py` wall ratio to
-/// native 0.87–0.90 without, 0.90–0.91 with, alternated). A plain load
+/// native 0.87–0.90 without, 0.90–0.91 with, alternated; not re-measured
+/// on the rows of 5 floats per direction). A plain load
 /// (`black_box` keeps it), no `unsafe` prefetch intrinsic.
 #[inline(always)]
 fn read_ahead(state_in: &[f64], nstate: usize, i: usize) {

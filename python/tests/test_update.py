@@ -47,7 +47,7 @@ def test_update_into_matches_update(fixture, request):
 def test_the_three_paths_give_the_same_bits_from_a_plastic_state(fixture, notation, request):
     """Within the bound the default update_into reads the committed
     variables in place from the rows and runs the unchecked update (the
-    bound excludes what the checks refuse); atomic=False loads each row and
+    bound excludes what the checks refuse); atomic=False checks each row and
     runs the checked update; update allocates and runs the checked update.
     From a state with sliding and open directions (two steps), with and
     without the tangent, all three agree bit for bit."""

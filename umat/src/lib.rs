@@ -14,8 +14,11 @@
 //! model it builds for the same material and rule: the committed variables
 //! read in place from `STATEV`
 //! ([`Model::stress_tangent_from`](mohr_core::plasticity::Model::stress_tangent_from),
-//! the same bits), and what the UMAT writes checked finite as
-//! `try_stress_tangent` checks it, before anything is written.
+//! the same bits), and everything the UMAT writes (the stress, the new
+//! `STATEV` variables, `DDSDDE`) checked finite before anything is written.
+//! (`try_stress_tangent` also checks the step's $\Delta\gamma$ and opening,
+//! which the UMAT does not return: a step whose opening alone overflowed
+//! would be taken here and refused by `mohr drive`.)
 //!
 //! # `PROPS` (`*USER MATERIAL, CONSTANTS=7` or `8`)
 //! | | property | range |

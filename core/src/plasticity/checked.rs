@@ -54,7 +54,7 @@ pub fn all_finite(values: &[f64]) -> bool {
 }
 
 /// Whether every value of every slice of `parts` is finite, in one
-/// branch-free pass that the compiler vectorizes (four lanes, shared by the
+/// branch-free pass that the compiler vectorizes (eight lanes, shared by the
 /// slices, one reduction at the end): $0 \cdot x$ is $\pm 0$ for a finite $x$
 /// and NaN for $\pm\infty$ or NaN, and a NaN survives every sum, so the
 /// lanes sum to zero exactly when every value is finite. (An early-exit
