@@ -8,16 +8,15 @@
 //! [`Model::try_stress_tangent_from`] (or [`Model::try_stress_from`] without
 //! the tangent): the stress of eqs. 57, 67 and the algorithmic tangent, bit
 //! for bit those of the unchecked update, or an error for a strain, stress,
-//! state or tangent that is not finite; within the bound of
-//! [`within_bound`], which excludes those errors, by the unchecked update
-//! itself. The points run in parallel (rayon) with the GIL released.
+//! state or tangent that is not finite. The points run in parallel (rayon)
+//! with the GIL released.
 
 use crate::arrays::{checked, data, data_mut, read, write};
 use crate::errors;
 use crate::model::{
     AnyModel, PyModel, branch_code, check, committed, load, notation, store, stride,
 };
-use mohr_core::plasticity::{Model, State, all_finite};
+use mohr_core::plasticity::{Model, State};
 use mohr_core::tensor::mandel::{Dim, MandelDim, MandelMatrix, MandelVector};
 use mohr_core::tensor::notation::Notation;
 use numpy::{
@@ -38,7 +37,7 @@ pub struct Outputs<'a> {
     /// `(n, ndir)` branch codes of the step, or none when not wanted.
     pub branch: Option<&'a mut [f64]>,
     /// Whether [`within_bound`] held for every input of the call, so that
-    /// the rows are read in place and the unchecked update runs ([`point`]).
+    /// the rows need no check of their own ([`point`]).
     pub proven: bool,
 }
 
@@ -65,13 +64,10 @@ type Scratch<const D: usize, const M: usize> = (State<D>, MandelMatrix<M>);
 /// codes `br` ([`branch_code`]). An error is `(i, message)`.
 ///
 /// The committed variables are read in place from the row
-/// ([`mohr_core::plasticity::Committed`]). With `proven` ([`within_bound`]
-/// held for the whole call: every input is finite and valid and no step can
-/// overflow) the unchecked update runs ([`Model::stress_tangent_from`],
-/// [`Model::stress_from`]): the bits of the checked one, whose checks the
-/// bound makes redundant. Otherwise the row is checked ([`check`]) and the
-/// checked update runs ([`Model::try_stress_tangent_from`],
-/// [`Model::try_stress_from`]).
+/// ([`mohr_core::plasticity::Committed`]) and the checked update runs
+/// ([`Model::try_stress_tangent_from`], [`Model::try_stress_from`]). With
+/// `proven` ([`within_bound`] held for the whole call: every input finite,
+/// no step can overflow) the row is not checked again ([`check`]).
 #[allow(clippy::too_many_arguments)]
 fn point<const D: usize, const M: usize>(
     model: &Model<D, M>,
@@ -113,16 +109,24 @@ where
         })?;
     }
     let from = committed::<D>(from, n);
-    let refused = |err| (i, format!("strain[{i}]: {err}"));
+    // Checked on every path, the proven one too: the bound is a proof on
+    // paper, and exit 0 must mean finite numbers. Within the bound a refusal
+    // is a defect of the bound, reported as such (the outputs may then be
+    // partly written, which the bound exists to prevent).
+    let refused = |err| {
+        let why = if proven {
+            "; this call was within the bound of within_bound, which should have excluded it: \
+             outputs may be partly written; please report it"
+        } else {
+            ""
+        };
+        (i, format!("strain[{i}]: {err}{why}"))
+    };
     let s = match c {
         Some(c) => {
-            let s = if proven {
-                model.stress_tangent_from(from, &eps, new, tangent)
-            } else {
-                model
-                    .try_stress_tangent_from(from, &eps, new, tangent)
-                    .map_err(refused)?
-            };
+            let s = model
+                .try_stress_tangent_from(from, &eps, new, tangent)
+                .map_err(refused)?;
             if mandel {
                 // Row-major, straight from the column-major storage (no
                 // transposed temporary): row a of `c` is entry a of every column.
@@ -142,13 +146,8 @@ where
             }
             s
         }
-        None if proven => model.stress_from(from, &eps, new),
         None => model.try_stress_from(from, &eps, new).map_err(refused)?,
     };
-    debug_assert!(
-        !proven || all_finite(s.as_slice()),
-        "within_bound admitted an overflow"
-    );
     if mandel {
         sigma.copy_from_slice(s.as_slice());
     } else {
@@ -404,8 +403,7 @@ impl PyModel {
     /// directly; on an error the outputs may then be partly written
     /// (`state_in` never is), which a caller that discards them on an
     /// exception can accept. Either way the committed variables are read
-    /// in place from the rows; within the bound the unchecked update runs
-    /// (the bound excludes what the checks refuse), else the checked one.
+    /// in place from the rows and the checked update runs.
     /// The first pass reads the state once more (84 MB for 10⁵ points × 21
     /// directions): the price of writing nothing on error.
     /// `python/bench/throughput.py` gives the throughput against the native
